@@ -1,0 +1,89 @@
+# The alta stream: a sequence of ordinary (unpacked) Cap'n Proto messages,
+# each with the root type Frame. See format/SPEC.md for framing, field
+# meanings, invariants and versioning rules.
+@0x8e53b9f40c4a6e5d;
+
+using Cxx = import "/capnp/c++.capnp";
+$Cxx.namespace("alta::wire");
+
+const magic :UInt64 = 0x3141545341544c41;  # the bytes "ALTASTA1", little-endian
+const formatMajor :UInt16 = 1;
+const formatMinor :UInt16 = 0;
+
+struct Frame {
+  union {
+    header @0 :Header;
+    chunk @1 :Chunk;
+    end @2 :End;
+    model @3 :Model;
+  }
+}
+
+# Opens a dataset. Every chunk up to the next End belongs to it.
+struct Header {
+  magic @0 :UInt64;            # must equal the constant `magic`
+  formatMajor @1 :UInt16;      # readers reject a major newer than theirs
+  formatMinor @2 :UInt16;      # additive changes only
+
+  parametrization @3 :Text;    # ALTA name of the input space, e.g. "RUSIN_TH_TD_PD"
+  dimIn @4 :UInt32;            # coordinates per sample
+
+  outputKind @5 :OutputKind;
+  units @6 :Units;
+  dimOut @7 :UInt32;           # values per sample
+  wavelengths @8 :List(Float64);  # nanometres, one per value, for spectral data
+
+  confidence @9 :Confidence;   # whether chunks carry lower/upper bounds
+  sampleCountKnown @10 :Bool;
+  sampleCount @11 :UInt64;     # meaningful only when sampleCountKnown
+
+  metadata @12 :List(Entry);   # ordered; keys may repeat
+  history @13 :List(Text);     # one command line per tool, oldest first
+}
+
+enum OutputKind {
+  unspecified @0;   # a value per sample with no colour meaning (ALTA: no #PARAM_OUT, UNKNOWN)
+  luminance @1;     # one achromatic channel
+  rgb @2;
+  xyz @3;
+  spectral @4;      # one channel per entry of Header.wavelengths
+}
+
+enum Units {
+  unspecified @0;
+  perSteradian @1;            # a BRDF value, 1/sr
+  perSteradianCosine @2;      # BRDF times cos(theta_out)
+  energy @3;
+}
+
+enum Confidence {
+  none @0;
+  symmetric @1;     # ALTA #VS 1: written back as value +- half-width
+  asymmetric @2;    # ALTA #VS 2: written back as lower, upper
+}
+
+struct Entry {
+  key @0 :Text;
+  value @1 :Text;
+}
+
+# Up to 65,536 samples, structure of arrays, each array sample-major:
+# inputs[i * dimIn + k] is coordinate k of sample i.
+struct Chunk {
+  count @0 :UInt32;
+  inputs @1 :List(Float64);    # count * dimIn
+  values @2 :List(Float64);    # count * dimOut
+  lower @3 :List(Float64);     # count * dimOut when confidence != none, else empty
+  upper @4 :List(Float64);     # likewise
+}
+
+# Closes a dataset. A dataset without its End, or whose End disagrees with
+# the number of samples its chunks carried, is truncated.
+struct End {
+  sampleCount @0 :UInt64;
+}
+
+# A fitted or hand-written model. Its fields are added, additively, by the
+# model and fitting work; tools that do not use models skip these frames.
+struct Model {
+}

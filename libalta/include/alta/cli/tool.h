@@ -1,0 +1,108 @@
+// The skeleton every alta tool shares.
+//
+// A tool's main() declares its options on tool.app(), then hands a body to
+// Tool::run(). The skeleton owns what every tool does the same way: parsing
+// (unknown options are errors, negative numbers are values), --help and
+// --version, the input file argument ("-" or nothing for stdin), -o FILE
+// (written beside FILE and renamed into place only on success), -v and -q,
+// turning every exception into one line "alta-x: error: ..." and its exit
+// code, and checking that standard output was written and closed without
+// error.
+//
+//   int main(int argc, char** argv) {
+//     alta::cli::Tool tool("alta-x", "one-line summary");
+//     Options opt;
+//     tool.app().add_option("--to", opt.to, "...")->required();
+//     return tool.run(argc, argv, [&] { run(tool, opt); });
+//   }
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "alta/stream/header.h"
+#include "alta/stream/reader.h"
+#include "alta/stream/writer.h"
+
+namespace alta::cli {
+
+enum class InputKind {
+  kNone,    // the tool reads nothing (generators)
+  kStream,  // an alta stream; the file argument is optional, stdin by default
+  kFile,    // a file in another format; the file argument is optional too
+};
+
+enum class OutputKind {
+  kStream,  // an alta stream: refused when stdout is a terminal
+  kText,    // text or a foreign binary format
+};
+
+class Tool {
+ public:
+  Tool(std::string name, std::string summary, InputKind input = InputKind::kStream,
+       OutputKind output = OutputKind::kStream);
+  ~Tool();
+
+  CLI::App& app() { return app_; }
+  const std::string& name() const { return name_; }
+
+  // Parses the command line and runs body; returns the exit code for main.
+  int run(int argc, char** argv, const std::function<void()>& body);
+
+  // The input argument: a path, or "-" for standard input.
+  const std::string& input_path() const { return input_path_; }
+  // An alta stream on the input argument, opened on first use.
+  stream::StreamReader& input_stream();
+
+  // The output descriptor (stdout, or a temporary beside -o FILE), opened on
+  // first use. Refuses a terminal for binary output.
+  int output_fd();
+  // An alta stream on the output, opened on first use.
+  stream::StreamWriter& output_stream();
+
+  // The command line as a shell would re-run it, for a header's history.
+  const std::string& command_line() const { return command_line_; }
+  // Appends this tool's command line to header.history.
+  void add_history(stream::Header& header) const;
+
+  int verbosity() const { return verbosity_; }
+  bool quiet() const { return quiet_; }
+  // "alta-x: message" on stderr, only with -v.
+  void verbose(const std::string& message) const;
+  // "alta-x: warning: message" on stderr, unless -q.
+  void warn(const std::string& message) const;
+
+ private:
+  void finish_output();
+  void discard_output();
+
+  std::string name_;
+  CLI::App app_;
+  InputKind input_kind_;
+  OutputKind output_kind_;
+  std::string input_path_ = "-";
+  std::string output_path_;  // empty: stdout
+  std::string temp_path_;
+  int output_fd_ = -1;
+  int verbosity_ = 0;
+  bool quiet_ = false;
+  std::string command_line_;
+  std::unique_ptr<stream::StreamReader> reader_;
+  std::unique_ptr<stream::StreamWriter> writer_;
+};
+
+// Parses "a,b,c" into numbers, accepting negative values; throws UsageError
+// naming the option when an element is not a number or the count is wrong
+// (expected 0 means any count).
+std::vector<double> parse_number_list(const std::string& option, const std::string& text,
+                                      std::size_t expected = 0);
+
+// Formats a double in the shortest form that reads back to the same value.
+std::string format_double(double v);
+
+}  // namespace alta::cli

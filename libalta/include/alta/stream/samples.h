@@ -1,0 +1,87 @@
+// Samples: blocks of (input coordinates, values, optional bounds).
+//
+// Samples travel in blocks laid out as the stream's chunks are: one array
+// per field, each sample-major (inputs[i * dim_in + k] is coordinate k of
+// sample i). SampleView borrows memory (a chunk mapped from a file, a tool's
+// scratch buffer); SampleBlock owns it.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace alta::stream {
+
+struct SampleView {
+  std::size_t count = 0;
+  int dim_in = 0;
+  int dim_out = 0;
+  std::span<const double> inputs;  // count * dim_in
+  std::span<const double> values;  // count * dim_out
+  std::span<const double> lower;   // count * dim_out, or empty
+  std::span<const double> upper;   // count * dim_out, or empty
+
+  bool has_bounds() const { return !lower.empty(); }
+  const double* input(std::size_t i) const { return inputs.data() + i * dim_in; }
+  const double* value(std::size_t i) const { return values.data() + i * dim_out; }
+};
+
+class SampleBlock {
+ public:
+  SampleBlock() = default;
+  SampleBlock(int dim_in, int dim_out, bool bounds)
+      : dim_in_(dim_in), dim_out_(dim_out), bounds_(bounds) {}
+
+  void reset(int dim_in, int dim_out, bool bounds) {
+    dim_in_ = dim_in;
+    dim_out_ = dim_out;
+    bounds_ = bounds;
+    clear();
+  }
+  void clear() {
+    inputs_.clear();
+    values_.clear();
+    lower_.clear();
+    upper_.clear();
+  }
+  void reserve(std::size_t n) {
+    inputs_.reserve(n * dim_in_);
+    values_.reserve(n * dim_out_);
+    if (bounds_) {
+      lower_.reserve(n * dim_out_);
+      upper_.reserve(n * dim_out_);
+    }
+  }
+  // Appends one sample; lower and upper are ignored without bounds.
+  void push_back(const double* in, const double* val,
+                 const double* lo = nullptr, const double* up = nullptr) {
+    inputs_.insert(inputs_.end(), in, in + dim_in_);
+    values_.insert(values_.end(), val, val + dim_out_);
+    if (bounds_) {
+      lower_.insert(lower_.end(), lo, lo + dim_out_);
+      upper_.insert(upper_.end(), up, up + dim_out_);
+    }
+  }
+
+  std::size_t size() const { return dim_out_ ? values_.size() / dim_out_ : 0; }
+  int dim_in() const { return dim_in_; }
+  int dim_out() const { return dim_out_; }
+  bool has_bounds() const { return bounds_; }
+
+  std::vector<double>& inputs() { return inputs_; }
+  std::vector<double>& values() { return values_; }
+  std::vector<double>& lower() { return lower_; }
+  std::vector<double>& upper() { return upper_; }
+
+  SampleView view() const {
+    return {size(), dim_in_, dim_out_, inputs_, values_, lower_, upper_};
+  }
+
+ private:
+  int dim_in_ = 0;
+  int dim_out_ = 0;
+  bool bounds_ = false;
+  std::vector<double> inputs_, values_, lower_, upper_;
+};
+
+}  // namespace alta::stream

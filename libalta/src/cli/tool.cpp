@@ -1,0 +1,219 @@
+#include "alta/cli/tool.h"
+
+#include <fcntl.h>
+#include <kj/exception.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
+#include "alta/error.h"
+
+#ifndef ALTA_VERSION
+#define ALTA_VERSION "unknown"
+#endif
+
+namespace alta::cli {
+namespace {
+
+// Quotes an argument so that a shell would read it back as one word.
+std::string shell_quote(const std::string& arg) {
+  if (!arg.empty() && arg.find_first_not_of(
+                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                          "-_./,:=+@%") == std::string::npos)
+    return arg;
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string basename_of(const char* argv0) {
+  std::string s = argv0 ? argv0 : "";
+  auto slash = s.rfind('/');
+  return slash == std::string::npos ? s : s.substr(slash + 1);
+}
+
+}  // namespace
+
+Tool::Tool(std::string name, std::string summary, InputKind input, OutputKind output)
+    : name_(std::move(name)), app_(std::move(summary), name_), input_kind_(input),
+      output_kind_(output) {
+  app_.set_version_flag("--version",
+                        name_ + " (alta) " + ALTA_VERSION + ", stream format 1.0");
+  app_.add_flag("-v,--verbose", verbosity_, "Say more on stderr (repeat for more)");
+  app_.add_flag("-q,--quiet", quiet_, "Print no warnings");
+  app_.add_option("-o,--output", output_path_,
+                  "Write to FILE instead of standard output (replaced only on success)")
+      ->type_name("FILE");
+  if (input_kind_ != InputKind::kNone)
+    app_.add_option("input", input_path_,
+                    input_kind_ == InputKind::kStream
+                        ? "Input alta stream; - or none for standard input"
+                        : "Input file; - or none for standard input")
+        ->type_name("FILE");
+  app_.footer("Exit status: 0 success, 64 bad usage, 65 bad data, 66 cannot open input, "
+              "73 cannot create output, 74 read/write error, 70 internal error. See alta(7).");
+}
+
+Tool::~Tool() { discard_output(); }
+
+int Tool::run(int argc, char** argv, const std::function<void()>& body) {
+  // A closed downstream pipe ends the tool quietly, even when the parent
+  // process ignored SIGPIPE.
+  std::signal(SIGPIPE, SIG_DFL);
+  if (argc > 0 && name_.empty()) name_ = basename_of(argv[0]);
+  for (int i = 0; i < argc; ++i) {
+    if (i) command_line_ += ' ';
+    command_line_ += i == 0 ? name_ : shell_quote(argv[i]);
+  }
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app_.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string what = e.what();
+    std::cerr << name_ << ": error: " << what << "; try '" << name_ << " --help'\n";
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  try {
+    body();
+    finish_output();
+    return 0;
+  } catch (const Error& e) {
+    discard_output();
+    std::cerr << name_ << ": error: " << e.what() << '\n';
+    return static_cast<int>(e.code());
+  } catch (const std::bad_alloc&) {
+    discard_output();
+    std::cerr << name_ << ": error: out of memory\n";
+    return static_cast<int>(ExitCode::kInternal);
+  } catch (const kj::Exception& e) {
+    discard_output();
+    std::cerr << name_ << ": error: internal error: " << e.getDescription().cStr() << '\n';
+    return static_cast<int>(ExitCode::kInternal);
+  } catch (const std::exception& e) {
+    discard_output();
+    std::cerr << name_ << ": error: internal error: " << e.what() << '\n';
+    return static_cast<int>(ExitCode::kInternal);
+  }
+}
+
+stream::StreamReader& Tool::input_stream() {
+  if (!reader_) {
+    reader_ = std::make_unique<stream::StreamReader>(input_path_);
+    reader_->set_warning_handler([this](const std::string& m) { warn(m); });
+  }
+  return *reader_;
+}
+
+int Tool::output_fd() {
+  if (output_fd_ >= 0) return output_fd_;
+  if (output_path_.empty() || output_path_ == "-") {
+    if (output_kind_ == OutputKind::kStream && ::isatty(1))
+      throw CannotCreateError(
+          "refusing to write a binary alta stream to a terminal; redirect it to a file or "
+          "pipe it into another alta tool (e.g. alta-info)");
+    output_fd_ = 1;
+    return output_fd_;
+  }
+  // Written beside the target and renamed on success, so that a failed run
+  // never leaves a partial file under the name the user asked for.
+  temp_path_ = output_path_ + ".tmp" + std::to_string(::getpid());
+  output_fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (output_fd_ < 0) {
+    temp_path_.clear();
+    throw CannotCreateError("cannot create " + in_quotes(output_path_) + ": " +
+                            std::strerror(errno));
+  }
+  return output_fd_;
+}
+
+stream::StreamWriter& Tool::output_stream() {
+  if (!writer_) writer_ = std::make_unique<stream::StreamWriter>(output_fd());
+  return *writer_;
+}
+
+void Tool::add_history(stream::Header& header) const { header.history.push_back(command_line_); }
+
+void Tool::verbose(const std::string& message) const {
+  if (verbosity_ > 0) std::cerr << name_ << ": " << message << '\n';
+}
+
+void Tool::warn(const std::string& message) const {
+  if (!quiet_) std::cerr << name_ << ": warning: " << message << '\n';
+}
+
+void Tool::finish_output() {
+  writer_.reset();
+  if (output_fd_ < 0) {
+    // Nothing was written; stdout may still hold what a text tool printed.
+    if (std::fflush(stdout) != 0) throw IoError(std::string("cannot write stdout: ") + std::strerror(errno));
+    return;
+  }
+  const int fd = output_fd_;
+  output_fd_ = -1;
+  if (::close(fd) != 0) {
+    const int err = errno;
+    if (!temp_path_.empty()) ::unlink(temp_path_.c_str());
+    temp_path_.clear();
+    throw IoError("cannot write " + (fd == 1 ? std::string("stdout") : in_quotes(output_path_)) +
+                  ": " + std::strerror(err));
+  }
+  if (!temp_path_.empty()) {
+    if (::rename(temp_path_.c_str(), output_path_.c_str()) != 0) {
+      const int err = errno;
+      ::unlink(temp_path_.c_str());
+      temp_path_.clear();
+      throw CannotCreateError("cannot create " + in_quotes(output_path_) + ": " + std::strerror(err));
+    }
+    temp_path_.clear();
+  }
+}
+
+void Tool::discard_output() {
+  writer_.reset();
+  if (!temp_path_.empty()) {
+    if (output_fd_ >= 0) ::close(output_fd_);
+    output_fd_ = -1;
+    ::unlink(temp_path_.c_str());
+    temp_path_.clear();
+  }
+}
+
+std::vector<double> parse_number_list(const std::string& option, const std::string& text,
+                                      std::size_t expected) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string::npos) comma = text.size();
+    std::string item = text.substr(start, comma - start);
+    while (!item.empty() && item.front() == ' ') item.erase(item.begin());
+    while (!item.empty() && item.back() == ' ') item.pop_back();
+    const char* b = item.data();
+    if (!item.empty() && item.front() == '+') ++b;
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(b, item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size())
+      throw UsageError("invalid number " + in_quotes(item) + " in " + option + " " + in_quotes(text));
+    out.push_back(v);
+    start = comma + 1;
+  }
+  if (expected && out.size() != expected)
+    throw UsageError(option + " " + in_quotes(text) + " has " + std::to_string(out.size()) +
+                     " values; the data has " + std::to_string(expected) + " dimensions");
+  return out;
+}
+
+std::string format_double(double v) {
+  char buf[32];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, ec == std::errc() ? ptr : buf);
+}
+
+}  // namespace alta::cli

@@ -1,0 +1,21 @@
+// Conversion between the public stream types and the Cap'n Proto schema.
+// Private to libalta: Cap'n Proto types never reach public headers.
+#pragma once
+
+#include <capnp/message.h>
+
+#include <cstdint>
+#include <string>
+
+#include "alta/stream/header.h"
+#include "format/alta.capnp.h"
+
+namespace alta::stream::wire_io {
+
+void to_wire(const Header& header, alta::wire::Header::Builder out);
+
+// Throws DataError when the header is not valid or comes from a newer major
+// version of the format.
+Header from_wire(alta::wire::Header::Reader in);
+
+}  // namespace alta::stream::wire_io
