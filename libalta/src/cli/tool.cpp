@@ -118,6 +118,9 @@ int Tool::output_fd() {
       throw CannotCreateError(
           "refusing to write a binary alta stream to a terminal; redirect it to a file or "
           "pipe it into another alta tool (e.g. alta-info)");
+    if (output_kind_ == OutputKind::kBinary && ::isatty(1))
+      throw CannotCreateError(
+          "refusing to write binary data to a terminal; redirect it to a file or use -o FILE");
     output_fd_ = 1;
     return output_fd_;
   }
@@ -138,6 +141,15 @@ stream::StreamWriter& Tool::output_stream() {
   return *writer_;
 }
 
+stream::SampleSink& Tool::output() {
+  if (!stamped_output_) stamped_output_ = with_history(output_stream());
+  return *stamped_output_;
+}
+
+std::unique_ptr<stream::SampleSink> Tool::with_history(stream::SampleSink& next) const {
+  return std::make_unique<stream::HistoryStamp>(command_line_, next);
+}
+
 void Tool::add_history(stream::Header& header) const { header.history.push_back(command_line_); }
 
 void Tool::verbose(const std::string& message) const {
@@ -149,6 +161,7 @@ void Tool::warn(const std::string& message) const {
 }
 
 void Tool::finish_output() {
+  stamped_output_.reset();
   writer_.reset();
   if (output_fd_ < 0) {
     // Nothing was written; stdout may still hold what a text tool printed.
@@ -176,6 +189,7 @@ void Tool::finish_output() {
 }
 
 void Tool::discard_output() {
+  stamped_output_.reset();
   writer_.reset();
   if (!temp_path_.empty()) {
     if (output_fd_ >= 0) ::close(output_fd_);
@@ -210,10 +224,5 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
   return out;
 }
 
-std::string format_double(double v) {
-  char buf[32];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, ec == std::errc() ? ptr : buf);
-}
 
 }  // namespace alta::cli

@@ -397,13 +397,7 @@ bool read_dataset(StreamReader& reader, Header& header, SampleBlock& samples) {
   samples.reset(header.dim_in, header.dim_out, header.has_bounds());
   if (header.sample_count) samples.reserve(*header.sample_count);
   SampleView v;
-  while (reader.next_chunk(v)) {
-    auto& s = samples;
-    s.inputs().insert(s.inputs().end(), v.inputs.begin(), v.inputs.end());
-    s.values().insert(s.values().end(), v.values.begin(), v.values.end());
-    s.lower().insert(s.lower().end(), v.lower.begin(), v.lower.end());
-    s.upper().insert(s.upper().end(), v.upper.begin(), v.upper.end());
-  }
+  while (reader.next_chunk(v)) samples.append(v);
   return true;
 }
 

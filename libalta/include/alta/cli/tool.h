@@ -27,6 +27,7 @@
 
 #include "alta/stream/header.h"
 #include "alta/stream/reader.h"
+#include "alta/stream/sink.h"
 #include "alta/stream/writer.h"
 
 namespace alta::cli {
@@ -39,7 +40,8 @@ enum class InputKind {
 
 enum class OutputKind {
   kStream,  // an alta stream: refused when stdout is a terminal
-  kText,    // text or a foreign binary format
+  kBinary,  // a foreign binary format (MERL): refused on a terminal too
+  kText,    // text
 };
 
 class Tool {
@@ -64,6 +66,11 @@ class Tool {
   int output_fd();
   // An alta stream on the output, opened on first use.
   stream::StreamWriter& output_stream();
+  // The output stream behind a sink that adds this tool's command line to
+  // the history of every dataset: where a tool's results go.
+  stream::SampleSink& output();
+  // Wraps any sink (a writer of another format) the same way.
+  std::unique_ptr<stream::SampleSink> with_history(stream::SampleSink& next) const;
 
   // The command line as a shell would re-run it, for a header's history.
   const std::string& command_line() const { return command_line_; }
@@ -94,6 +101,7 @@ class Tool {
   std::string command_line_;
   std::unique_ptr<stream::StreamReader> reader_;
   std::unique_ptr<stream::StreamWriter> writer_;
+  std::unique_ptr<stream::SampleSink> stamped_output_;
 };
 
 // Parses "a,b,c" into numbers, accepting negative values; throws UsageError
@@ -101,8 +109,5 @@ class Tool {
 // (expected 0 means any count).
 std::vector<double> parse_number_list(const std::string& option, const std::string& text,
                                       std::size_t expected = 0);
-
-// Formats a double in the shortest form that reads back to the same value.
-std::string format_double(double v);
 
 }  // namespace alta::cli

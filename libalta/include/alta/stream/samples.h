@@ -12,6 +12,10 @@
 
 namespace alta::stream {
 
+// Samples per chunk of a stream; also the block size readers of other
+// formats use, so that memory stays bounded.
+inline constexpr std::size_t kChunkSamples = 65536;
+
 struct SampleView {
   std::size_t count = 0;
   int dim_in = 0;
@@ -60,6 +64,16 @@ class SampleBlock {
     if (bounds_) {
       lower_.insert(lower_.end(), lo, lo + dim_out_);
       upper_.insert(upper_.end(), up, up + dim_out_);
+    }
+  }
+
+  // Appends every sample of v, whose dimensions must match.
+  void append(const SampleView& v) {
+    inputs_.insert(inputs_.end(), v.inputs.begin(), v.inputs.end());
+    values_.insert(values_.end(), v.values.begin(), v.values.end());
+    if (bounds_) {
+      lower_.insert(lower_.end(), v.lower.begin(), v.lower.end());
+      upper_.insert(upper_.end(), v.upper.begin(), v.upper.end());
     }
   }
 

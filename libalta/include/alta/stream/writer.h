@@ -16,33 +16,32 @@
 
 #include "alta/stream/header.h"
 #include "alta/stream/samples.h"
+#include "alta/stream/sink.h"
 
 namespace alta::stream {
 
-inline constexpr std::size_t kChunkSamples = 65536;
-
-class StreamWriter {
+class StreamWriter : public SampleSink {
  public:
   // Writes to fd, which the writer does not close. Throws CannotCreateError
   // when fd is a terminal: binary data would only garble it.
   explicit StreamWriter(int fd);
-  ~StreamWriter();
+  ~StreamWriter() override;
   StreamWriter(const StreamWriter&) = delete;
   StreamWriter& operator=(const StreamWriter&) = delete;
 
   // Starts a dataset. The header is validated; its sample_count, when set,
   // is checked against the samples appended when the dataset is finished.
-  void begin(const Header& header);
+  void begin(const Header& header) override;
 
   // Appends samples of the current dataset; their dimensions and bounds
   // must match its header.
-  void append(const SampleView& samples);
+  void append(const SampleView& samples) override;
   void append_sample(const double* in, const double* values,
                      const double* lower = nullptr,
                      const double* upper = nullptr);
 
   // Writes the pending chunk and the End frame.
-  void finish();
+  void finish() override;
 
   // Samples appended to the current (or last) dataset.
   std::uint64_t samples_written() const;

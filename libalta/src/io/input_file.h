@@ -1,0 +1,50 @@
+// Reading a foreign-format file (or stdin) in blocks: lines for the text
+// formats, raw bytes for the binary ones, never the whole file at once.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace alta::io {
+
+class InputFile {
+ public:
+  // path "-" is standard input. Throws NoInputError.
+  explicit InputFile(const std::string& path);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+
+  // The next line without its end (\n or \r\n); false at end of file.
+  bool next_line(std::string_view& line);
+  std::size_t line_number() const { return line_number_; }
+
+  // Reads up to n bytes; returns how many were read (less only at end).
+  std::size_t read(void* dst, std::size_t n);
+  // Reads n bytes at offset when the input is a regular file; returns false
+  // when it is not seekable.
+  bool pread_exact(void* dst, std::size_t n, std::size_t offset);
+
+  // Up to n bytes from the start, for guessing the content of a file that
+  // turns out not to be what was expected. Only valid before reading.
+  std::string_view peek(std::size_t n);
+
+  // Size of a regular file, or -1.
+  long long size() const { return size_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  bool fill();
+  int fd_ = 0;
+  bool owned_ = false;
+  std::string name_;
+  long long size_ = -1;
+  std::vector<char> buffer_;
+  std::size_t begin_ = 0, end_ = 0;
+  bool eof_ = false;
+  std::size_t line_number_ = 0;
+};
+
+}  // namespace alta::io

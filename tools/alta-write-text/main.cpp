@@ -1,0 +1,42 @@
+// alta-write-text: an alta stream as ALTA text (or, with --binary, ALTA
+// binary) data.
+#include <unistd.h>
+
+#include <memory>
+
+#include "alta/cli/tool.h"
+#include "alta/io/alta_data.h"
+
+namespace {
+
+struct Options {
+  bool binary = false;
+};
+
+void run(alta::cli::Tool& tool, const Options& o) {
+  std::unique_ptr<alta::stream::SampleSink> writer;
+  if (o.binary)
+    writer = std::make_unique<alta::io::AltaBinaryWriter>(tool.output_fd());
+  else
+    writer = std::make_unique<alta::io::AltaTextWriter>(tool.output_fd());
+  auto sink = tool.with_history(*writer);
+  if (alta::stream::copy_datasets(tool.input_stream(), *sink) == 0)
+    throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  alta::cli::Tool tool("alta-write-text", "Write an alta stream as ALTA text or binary data",
+                       alta::cli::InputKind::kStream, alta::cli::OutputKind::kText);
+  Options options;
+  tool.app().add_flag("--binary", options.binary,
+                      "Write ALTA binary data (#FORMAT binary) instead of text");
+  return tool.run(argc, argv, [&] {
+    // Binary output is refused on a terminal like any binary format.
+    if (options.binary && tool.output_fd() == 1 && ::isatty(1))
+      throw alta::CannotCreateError(
+          "refusing to write binary data to a terminal; redirect it to a file or use -o FILE");
+    run(tool, options);
+  });
+}
