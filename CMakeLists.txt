@@ -89,9 +89,12 @@ file(GLOB ALTA_MAN1 CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/man/*.1)
 file(GLOB ALTA_MAN7 CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/man/*.7)
 install(FILES ${ALTA_MAN1} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${ALTA_MAN7} DESTINATION ${CMAKE_INSTALL_MANDIR}/man7)
-install(FILES completions/alta.bash
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
-  RENAME alta)
+# bash-completion loads completions by command name: one copy per tool.
+foreach(tool ${ALTA_TOOLS})
+  install(FILES completions/alta.bash
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+    RENAME ${tool})
+endforeach()
 install(FILES completions/_alta DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
 
 if(ALTA_BUILD_TESTS)

@@ -1,1 +1,254 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <thread>
+
+#include "alta/error.h"
+#include "alta/stream/clip.h"
+#include "alta/stream/reader.h"
+#include "alta/stream/sink.h"
+#include "alta/stream/writer.h"
+#include "test_util.h"
+
+namespace alta::stream {
+namespace {
+
+using test::TempFile;
+
+Header rgb_header() {
+  Header h;
+  h.parametrization = param::Parametrization::kRusinThTdPd;
+  h.dim_in = 3;
+  h.output_kind = param::OutputKind::kRgb;
+  h.units = param::Units::kPerSteradian;
+  h.dim_out = 3;
+  h.metadata = {{"SAMPLE", "\"x\""}, {"#", "a comment"}};
+  h.history = {"alta-read-merl x.binary"};
+  return h;
+}
+
+SampleBlock ramp(std::size_t n, const Header& h) {
+  SampleBlock b(h.dim_in, h.dim_out, h.has_bounds());
+  std::vector<double> in(static_cast<std::size_t>(h.dim_in)), val(static_cast<std::size_t>(h.dim_out));
+  std::vector<double> lo(val.size()), up(val.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < in.size(); ++k) in[k] = static_cast<double>(i) + 0.125 * static_cast<double>(k);
+    for (std::size_t c = 0; c < val.size(); ++c) {
+      val[c] = 1.0 / (1.0 + static_cast<double>(i + c));
+      lo[c] = val[c] - 0.5;
+      up[c] = val[c] + 0.25;
+    }
+    b.push_back(in.data(), val.data(), lo.data(), up.data());
+  }
+  return b;
+}
+
+void write_stream(const TempFile& f, const std::vector<std::pair<Header, SampleBlock>>& sets,
+                  bool finish_last = true) {
+  int fd = f.open_for_writing();
+  ASSERT_GE(fd, 0);
+  {
+    StreamWriter w(fd);
+    for (std::size_t d = 0; d < sets.size(); ++d) {
+      w.begin(sets[d].first);
+      w.append(sets[d].second.view());
+      if (finish_last || d + 1 < sets.size()) w.finish();
+    }
+  }
+  ::close(fd);
+}
+
+std::vector<SampleCollector::Dataset> read_all(const std::string& path) {
+  StreamReader r(path);
+  SampleCollector c;
+  copy_datasets(r, c);
+  return std::move(c.datasets());
+}
+
+TEST(Stream, RoundTripsHeaderAndSamplesAcrossChunks) {
+  TempFile f;
+  Header h = rgb_header();
+  const std::size_t n = kChunkSamples * 2 + 17;  // three chunks, the last partial
+  SampleBlock b = ramp(n, h);
+  write_stream(f, {{h, b}});
+  auto sets = read_all(f.path());
+  ASSERT_EQ(sets.size(), 1u);
+  EXPECT_EQ(sets[0].header, h);
+  EXPECT_EQ(sets[0].samples.inputs(), b.inputs());
+  EXPECT_EQ(sets[0].samples.values(), b.values());
+}
+
+TEST(Stream, CarriesBoundsAndSeveralDatasets) {
+  TempFile f;
+  Header h1 = rgb_header();
+  h1.confidence = Confidence::kAsymmetric;
+  Header h2 = rgb_header();
+  h2.parametrization = param::Parametrization::kUnknownInput;
+  h2.dim_in = 1;
+  h2.dim_out = 1;
+  h2.output_kind = param::OutputKind::kUnspecified;
+  h2.units = param::Units::kUnspecified;
+  h2.sample_count = 5;
+  auto b1 = ramp(10, h1), b2 = ramp(5, h2);
+  write_stream(f, {{h1, b1}, {h2, b2}});
+  auto sets = read_all(f.path());
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0].header, h1);
+  EXPECT_EQ(sets[0].samples.lower(), b1.lower());
+  EXPECT_EQ(sets[0].samples.upper(), b1.upper());
+  EXPECT_EQ(sets[1].header, h2);
+  EXPECT_EQ(sets[1].samples.values(), b2.values());
+}
+
+TEST(Stream, ReadsFromAPipeThroughOneBuffer) {
+  TempFile f;
+  Header h = rgb_header();
+  auto b = ramp(kChunkSamples + 3, h);
+  write_stream(f, {{h, b}, {h, b}});
+  const std::string bytes = f.read();
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  std::thread feeder([&] {
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      // Odd-sized writes, so frames straddle the reader's reads.
+      auto n = ::write(fds[1], bytes.data() + done, std::min<std::size_t>(4093, bytes.size() - done));
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    ::close(fds[1]);
+  });
+  int saved = ::dup(0);
+  ::dup2(fds[0], 0);
+  ::close(fds[0]);
+  std::vector<SampleCollector::Dataset> sets;
+  EXPECT_NO_THROW(sets = read_all("-"));
+  ::dup2(saved, 0);
+  ::close(saved);
+  feeder.join();
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[1].samples.inputs(), b.inputs());
+}
+
+void expect_data_error(const std::string& path, const std::string& fragment) {
+  try {
+    read_all(path);
+    ADD_FAILURE() << "no error; expected one mentioning " << fragment;
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(Stream, ReportsAMissingEndAsTruncated) {
+  TempFile f;
+  Header h = rgb_header();
+  write_stream(f, {{h, ramp(100, h)}}, /*finish_last=*/false);
+  expect_data_error(f.path(), "truncated stream");
+}
+
+TEST(Stream, ReportsACutFrameAsTruncated) {
+  TempFile f;
+  Header h = rgb_header();
+  write_stream(f, {{h, ramp(1000, h)}});
+  std::string bytes = f.read();
+  f.write(bytes.substr(0, bytes.size() - 100));
+  expect_data_error(f.path(), "truncated stream");
+}
+
+TEST(Stream, ReportsACountThatDisagrees) {
+  TempFile f;
+  Header h = rgb_header();
+  write_stream(f, {{h, ramp(5, h)}});
+  // The End frame is the file's last message; its last word is the count.
+  std::string bytes = f.read();
+  ASSERT_EQ(bytes.substr(bytes.size() - 8), std::string("\x05\0\0\0\0\0\0\0", 8));
+  bytes[bytes.size() - 8] = 6;
+  f.write(bytes);
+  expect_data_error(f.path(), "ends with a count of 6");
+}
+
+TEST(Stream, WriterRefusesToFinishShortOfTheAnnouncedCount) {
+  TempFile f;
+  Header h = rgb_header();
+  h.sample_count = 10;
+  int fd = f.open_for_writing();
+  {
+    StreamWriter w(fd);
+    w.begin(h);
+    w.append(ramp(5, h).view());
+    EXPECT_THROW(w.finish(), Error);
+  }
+  ::close(fd);
+  expect_data_error(f.path(), "truncated stream");
+}
+
+TEST(Stream, SaysWhatTheInputLooksLikeInstead) {
+  TempFile f;
+  f.write("#DIM 1 1\n1 2\n");
+  expect_data_error(f.path(), "try alta-read-text");
+  std::string merl(12, '\0');
+  merl[0] = 90;
+  merl[4] = 90;
+  merl[8] = static_cast<char>(180);
+  f.write(merl + std::string(100, '\0'));
+  expect_data_error(f.path(), "try alta-read-merl");
+  f.write("");
+  expect_data_error(f.path(), "empty");
+}
+
+TEST(Stream, RejectsAPlausibleFrameThatIsNotAHeader) {
+  // A well-formed Cap'n Proto message whose root is not an alta header.
+  TempFile f;
+  std::string bytes(16, '\0');
+  bytes[4] = 1;  // one segment of one word, all zero: a null root
+  f.write(bytes);
+  expect_data_error(f.path(), "not an alta stream");
+}
+
+TEST(Stream, MissingFileIsNoInput) {
+  try {
+    StreamReader r("/nonexistent/file");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::kNoInput);
+  }
+}
+
+TEST(Clip, KeepsTheInclusiveBoxAndChecksLengths) {
+  Header h = rgb_header();
+  SampleCollector out;
+  ClipOptions box;
+  box.max = {2, 1e9, 1e9};
+  box.ymin = {0.2, -1, -1};
+  ClipFilter clip(box, out);
+  clip.begin(h);
+  clip.append(ramp(10, h).view());
+  clip.finish();
+  // x0 = i <= 2 and y0 = 1/(1+i) >= 0.2 (i <= 4): samples 0, 1, 2.
+  EXPECT_EQ(clip.kept(), 3u);
+  EXPECT_EQ(clip.dropped(), 7u);
+  EXPECT_EQ(out.datasets()[0].samples.size(), 3u);
+
+  ClipOptions wrong;
+  wrong.min = {0, 0};
+  SampleCollector out2;
+  ClipFilter bad(wrong, out2);
+  EXPECT_THROW(bad.begin(h), UsageError);
+}
+
+TEST(Header, ValidatesDimensions) {
+  Header h = rgb_header();
+  h.dim_in = 2;
+  EXPECT_THROW(h.validate(), DataError);
+  h = rgb_header();
+  h.dim_out = 1;
+  EXPECT_THROW(h.validate(), DataError);  // rgb needs 3
+  h = rgb_header();
+  h.output_kind = param::OutputKind::kSpectral;
+  EXPECT_THROW(h.validate(), DataError);  // no wavelengths
+  h.wavelengths = {400, 500, 600};
+  EXPECT_NO_THROW(h.validate());
+}
+
+}  // namespace
+}  // namespace alta::stream

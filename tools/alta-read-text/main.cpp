@@ -5,5 +5,8 @@
 int main(int argc, char** argv) {
   alta::cli::Tool tool("alta-read-text", "Read ALTA text or binary data as an alta stream",
                        alta::cli::InputKind::kFile);
-  return tool.run(argc, argv, [&] { alta::io::read_alta_data(tool.input_path(), tool.output()); });
+  return tool.run(argc, argv, [&] {
+    alta::io::read_alta_data(tool.input_path(), tool.output());
+    tool.verbose("read " + std::to_string(tool.output_stream().samples_written()) + " samples");
+  });
 }

@@ -19,7 +19,11 @@ void list_parametrizations() {
 }
 
 void run(alta::cli::Tool& tool, const Options& o) {
-  if (o.list) return list_parametrizations();
+  if (o.list) {
+    if (tool.app().count("--output"))
+      throw alta::UsageError("--list prints to standard output and takes no --output");
+    return list_parametrizations();
+  }
   if (o.to.empty()) throw alta::UsageError("--to NAME is required (see --list)");
   auto to = alta::param::parse_parametrization(o.to);
   if (!to)
@@ -28,6 +32,8 @@ void run(alta::cli::Tool& tool, const Options& o) {
   alta::param::Reparametrizer convert(*to, tool.output());
   if (alta::stream::copy_datasets(tool.input_stream(), convert) == 0)
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+  tool.verbose("converted " + std::to_string(tool.output_stream().samples_written()) +
+               " samples to " + std::string(alta::param::name(*to)));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // alta-write-merl: an alta stream of RGB samples as a MERL BRDF binary file.
 #include "alta/cli/tool.h"
+#include "alta/error.h"
 #include "alta/io/merl.h"
 
 int main(int argc, char** argv) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "alta/cli/tool.h"
+#include "alta/error.h"
 #include "alta/io/alta_data.h"
 
 namespace {

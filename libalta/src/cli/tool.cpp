@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "alta/error.h"
+#include "format/alta.capnp.h"
 
 #ifndef ALTA_VERSION
 #define ALTA_VERSION "unknown"
@@ -43,8 +44,10 @@ std::string basename_of(const char* argv0) {
 Tool::Tool(std::string name, std::string summary, InputKind input, OutputKind output)
     : name_(std::move(name)), app_(std::move(summary), name_), input_kind_(input),
       output_kind_(output) {
-  app_.set_version_flag("--version",
-                        name_ + " (alta) " + ALTA_VERSION + ", stream format 1.0");
+  app_.set_version_flag("--version", name_ + " (alta) " + ALTA_VERSION + "\nlibalta " +
+                                         ALTA_VERSION + "\nstream format " +
+                                         std::to_string(alta::wire::FORMAT_MAJOR) + "." +
+                                         std::to_string(alta::wire::FORMAT_MINOR));
   app_.add_flag("-v,--verbose", verbosity_, "Say more on stderr (repeat for more)");
   app_.add_flag("-q,--quiet", quiet_, "Print no warnings");
   app_.add_option("-o,--output", output_path_,

@@ -45,6 +45,9 @@ struct ParsedHeader {
   std::string precision = "ieee754-double";
   int vs = 0;
   std::string param_out;
+  std::optional<std::string> version;
+  std::optional<param::OutputKind> kind;  // alta's #OUTPUT_KIND, overriding #PARAM_OUT's
+  std::optional<param::Units> units;      // alta's #UNITS, likewise
 };
 
 // Parses one header line into h. Returns false for a line that is not part
@@ -110,8 +113,22 @@ void parse_header_line(std::string_view line, ParsedHeader& p, const InputFile& 
     p.endian = std::string(rest);
   } else if (key == "PRECISION") {
     p.precision = std::string(rest);
-  } else if (key == "VERSION" && p.binary) {
-    // ALTA binary version 0 is the only one.
+  } else if (key == "VERSION") {
+    // Part of ALTA's binary format (version 0 is the only one); kept as
+    // metadata of text files, which do not define it.
+    p.version = std::string(rest);
+  } else if (key == "OUTPUT_KIND") {
+    auto kind = param::parse_output_kind(rest);
+    if (!kind)
+      throw bad("unknown #OUTPUT_KIND " + in_quotes(std::string(rest)) +
+                " (unspecified, luminance, rgb, xyz or spectral)");
+    p.kind = *kind;
+  } else if (key == "UNITS") {
+    auto units = param::parse_units(rest);
+    if (!units)
+      throw bad("unknown #UNITS " + in_quotes(std::string(rest)) +
+                " (unspecified, per-steradian, per-steradian-cosine or energy)");
+    p.units = *units;
   } else if (key == "WAVELENGTHS") {
     std::string_view r = rest;
     while (!(r = util::trim(r)).empty()) {
@@ -144,6 +161,9 @@ void complete_header(ParsedHeader& p, const InputFile& in) {
     throw DataError(in.name() + ": #PARAM_OUT SPECTRAL needs a #WAVELENGTHS line");
   if (!h.wavelengths.empty() && h.output_kind == param::OutputKind::kUnspecified)
     h.output_kind = param::OutputKind::kSpectral;
+  if (p.kind) h.output_kind = *p.kind;
+  if (p.units) h.units = *p.units;
+  if (p.version && !p.binary) h.metadata.push_back({"VERSION", *p.version});
   try {
     h.validate();
   } catch (const DataError& e) {
@@ -309,7 +329,6 @@ void read_alta_data(const std::string& path, stream::SampleSink& sink) {
   ParsedHeader p;
   std::string_view line;
   std::optional<std::string_view> first_data;
-  bool explicit_header = false;
   while (in.next_line(line)) {
     std::string_view t = util::trim(line);
     if (t.empty()) continue;
@@ -318,12 +337,9 @@ void read_alta_data(const std::string& path, stream::SampleSink& sink) {
       break;
     }
     auto key = split_key(t).first;
-    if (key == "ALTA_BEGIN_HEADER") explicit_header = true;
     parse_header_line(t, p, in);
-    if ((explicit_header && key == "ALTA_END_HEADER") || key == "BEGIN_STREAM") {
-      if (p.binary) break;
-      if (key == "ALTA_END_HEADER") explicit_header = false;
-    }
+    // Binary samples follow the line that ends the header.
+    if (p.binary && (key == "ALTA_END_HEADER" || key == "BEGIN_STREAM")) break;
   }
   complete_header(p, in);
   sink.begin(p.header);
@@ -348,6 +364,13 @@ void write_header_lines(FdWriter& out, const Header& h, bool binary, std::uint64
   s += "#PARAM_IN " + std::string(param::name(h.parametrization)) + "\n";
   const std::string out_name = param::alta_output_name(h.output_kind, h.units);
   if (!out_name.empty()) s += "#PARAM_OUT " + out_name + "\n";
+  // ALTA's names fold units into the kind; say the units when they differ
+  // from what the name implies, so that nothing is lost on reading back.
+  const auto implied = out_name.empty() ? param::OutputDescription{}
+                                        : *param::parse_alta_output(out_name);
+  if (implied.kind != h.output_kind)
+    s += "#OUTPUT_KIND " + std::string(param::name(h.output_kind)) + "\n";
+  if (implied.units != h.units) s += "#UNITS " + std::string(param::name(h.units)) + "\n";
   if (!h.wavelengths.empty()) {
     s += "#WAVELENGTHS";
     for (double w : h.wavelengths) s += " " + format_double(w);

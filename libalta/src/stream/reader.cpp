@@ -240,20 +240,15 @@ StreamReader::Impl::~Impl() {
 
 bool StreamReader::Impl::next_frame() {
   message_.reset();
+  if (first_frame_) {
+    // Say what the input is before trying to parse it as frames.
+    auto guess = guess_content(source_->first_bytes(4096));
+    if (guess != ContentGuess::kAltaStream)
+      throw DataError(name_ + " is not an alta stream: " + describe_guess(guess));
+  }
   for (;;) {
     auto words = source_->next_message();
-    if (words.size() == 0) {
-      if (first_frame_) {
-        throw DataError(name_ + " is not an alta stream: " +
-                        describe_guess(ContentGuess::kEmpty));
-      }
-      return false;
-    }
-    if (first_frame_) {
-      auto guess = guess_content(source_->first_bytes(64));
-      if (guess != ContentGuess::kAltaStream)
-        throw DataError(name_ + " is not an alta stream: " + describe_guess(guess));
-    }
+    if (words.size() == 0) return false;
     capnp::ReaderOptions options;
     options.traversalLimitInWords = words.size() * 2 + 1024;
     try {

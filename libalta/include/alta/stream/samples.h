@@ -86,6 +86,10 @@ class SampleBlock {
   std::vector<double>& values() { return values_; }
   std::vector<double>& lower() { return lower_; }
   std::vector<double>& upper() { return upper_; }
+  const std::vector<double>& inputs() const { return inputs_; }
+  const std::vector<double>& values() const { return values_; }
+  const std::vector<double>& lower() const { return lower_; }
+  const std::vector<double>& upper() const { return upper_; }
 
   SampleView view() const {
     return {size(), dim_in_, dim_out_, inputs_, values_, lower_, upper_};

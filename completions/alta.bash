@@ -1,0 +1,70 @@
+# bash completion for alta's tools.
+#
+# Each tool's options, as its --help lists them; parametrization names after
+# --to, from 'alta-reparam --list'; file names for inputs and -o.
+# tests/cli/docs.sh checks that every option of every tool is here.
+#
+# bash-completion loads completions by command name: install this file (or a
+# link to it) as completions/alta-clip, completions/alta-info and so on, or
+# source it from ~/.bashrc.
+
+_alta_files() {
+  if declare -F _filedir >/dev/null; then
+    _filedir
+  else
+    compopt -o filenames 2>/dev/null
+    mapfile -t COMPREPLY < <(compgen -f -- "$cur")
+  fi
+}
+
+_alta() {
+  local cur=${COMP_WORDS[COMP_CWORD]} prev=
+  ((COMP_CWORD > 0)) && prev=${COMP_WORDS[COMP_CWORD - 1]}
+  # --opt=value: bash splits at '=', so the option is one word further back.
+  if [[ $cur == = ]]; then
+    prev=${COMP_WORDS[COMP_CWORD - 1]}
+    cur=
+  elif [[ $prev == = ]] && ((COMP_CWORD > 1)); then
+    prev=${COMP_WORDS[COMP_CWORD - 2]}
+  fi
+  COMPREPLY=()
+
+  local common='-h --help --version -v --verbose -q --quiet -o --output'
+  local opts
+  case ${1##*/} in
+    alta-read-merl) opts="$common --keep-negative" ;;
+    alta-write-merl) opts="$common" ;;
+    alta-read-text) opts="$common" ;;
+    alta-write-text) opts="$common --binary" ;;
+    alta-reparam) opts="$common --to --list" ;;
+    alta-clip) opts="$common --min --max --ymin --ymax" ;;
+    alta-info) opts="$common" ;;
+    *) return 0 ;;
+  esac
+
+  case $prev in
+    -o | --output)
+      _alta_files
+      return 0
+      ;;
+    --to)
+      local names
+      names=$("$1" --list 2>/dev/null | cut -f1 | grep -vx UNKNOWN_INPUT)
+      mapfile -t COMPREPLY < <(compgen -W "$names" -- "${cur^^}")
+      return 0
+      ;;
+    --min | --max | --ymin | --ymax)
+      # Comma-separated numbers: nothing to complete.
+      return 0
+      ;;
+  esac
+
+  if [[ $cur == -* ]]; then
+    mapfile -t COMPREPLY < <(compgen -W "$opts" -- "$cur")
+    return 0
+  fi
+  _alta_files
+}
+
+complete -F _alta alta-read-merl alta-write-merl alta-read-text alta-write-text \
+  alta-reparam alta-clip alta-info
