@@ -1,7 +1,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <capnp/message.h>
+#include <capnp/serialize.h>
+
 #include <thread>
+
+#include "format/alta.capnp.h"
 
 #include "alta/error.h"
 #include "alta/stream/clip.h"
@@ -203,6 +208,53 @@ TEST(Stream, RejectsAPlausibleFrameThatIsNotAHeader) {
   bytes[4] = 1;  // one segment of one word, all zero: a null root
   f.write(bytes);
   expect_data_error(f.path(), "not an alta stream");
+}
+
+// A frame whose union discriminant is `which`, with nothing in it: a model
+// frame (3) or a kind of frame from a newer alta (9).
+std::string raw_frame(std::uint16_t which) {
+  capnp::MallocMessageBuilder m;
+  m.initRoot<alta::wire::Frame>().initEnd();
+  auto words = capnp::messageToFlatArray(m);
+  std::string bytes(reinterpret_cast<const char*>(words.begin()), words.size() * 8);
+  // Segment table (8 bytes), root pointer (8), then the Frame's data word,
+  // whose first 16 bits are the discriminant.
+  bytes[16] = static_cast<char>(which & 0xff);
+  bytes[17] = static_cast<char>(which >> 8);
+  return bytes;
+}
+
+TEST(Stream, SkipsModelFramesAndUnknownFramesWithAWarning) {
+  TempFile f;
+  Header h = rgb_header();
+  auto b = ramp(10, h);
+  write_stream(f, {{h, b}});
+  const std::string stream = f.read();
+  // Between datasets: a model frame, then a frame of an unknown kind.
+  f.write(stream + raw_frame(3) + raw_frame(9));
+  StreamReader r(f.path());
+  std::vector<std::string> warnings;
+  r.set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
+  SampleCollector c;
+  EXPECT_EQ(copy_datasets(r, c), 1);
+  EXPECT_EQ(r.models_skipped(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("newer alta"), std::string::npos);
+  EXPECT_EQ(c.datasets()[0].samples.values(), b.values());
+}
+
+TEST(Stream, RejectsANewerMajorVersion) {
+  TempFile f;
+  capnp::MallocMessageBuilder m;
+  auto hdr = m.initRoot<alta::wire::Frame>().initHeader();
+  hdr.setMagic(alta::wire::MAGIC);
+  hdr.setFormatMajor(alta::wire::FORMAT_MAJOR + 1);
+  hdr.setParametrization("CARTESIAN");
+  hdr.setDimIn(6);
+  hdr.setDimOut(1);
+  auto words = capnp::messageToFlatArray(m);
+  f.write(std::string(reinterpret_cast<const char*>(words.begin()), words.size() * 8));
+  expect_data_error(f.path(), "upgrade alta");
 }
 
 TEST(Stream, MissingFileIsNoInput) {
