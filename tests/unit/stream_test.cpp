@@ -230,14 +230,15 @@ TEST(Stream, SkipsModelFramesAndUnknownFramesWithAWarning) {
   auto b = ramp(10, h);
   write_stream(f, {{h, b}});
   const std::string stream = f.read();
-  // Between datasets: a model frame, then a frame of an unknown kind.
-  f.write(stream + raw_frame(3) + raw_frame(9));
+  // A model frame first (as in a model file), then between datasets a model
+  // frame and a frame of an unknown kind.
+  f.write(raw_frame(3) + stream + raw_frame(3) + raw_frame(9));
   StreamReader r(f.path());
   std::vector<std::string> warnings;
   r.set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
   SampleCollector c;
   EXPECT_EQ(copy_datasets(r, c), 1);
-  EXPECT_EQ(r.models_skipped(), 1u);
+  EXPECT_EQ(r.models_skipped(), 2u);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("newer alta"), std::string::npos);
   EXPECT_EQ(c.datasets()[0].samples.values(), b.values());

@@ -256,7 +256,11 @@ bool StreamReader::Impl::next_frame() {
       auto frame = message_->getRoot<alta::wire::Frame>();
       kind_ = frame.which();
       if (first_frame_) {
-        if (kind_ != alta::wire::Frame::HEADER || frame.getHeader().getMagic() != alta::wire::MAGIC)
+        // A stream opens with a dataset header, or with a model (a model
+        // file is a stream of one model frame).
+        const bool header_ok = kind_ == alta::wire::Frame::HEADER &&
+                               frame.getHeader().getMagic() == alta::wire::MAGIC;
+        if (!header_ok && kind_ != alta::wire::Frame::MODEL)
           throw DataError(name_ + " is not an alta stream: " +
                           describe_guess(guess_content(source_->first_bytes(4096))));
         first_frame_ = false;
