@@ -361,7 +361,12 @@ namespace {
 void write_header_lines(FdWriter& out, const Header& h, bool binary, std::uint64_t count) {
   std::string s = "#ALTA_BEGIN_HEADER\n";
   s += "#DIM " + std::to_string(h.dim_in) + " " + std::to_string(h.dim_out) + "\n";
-  s += "#PARAM_IN " + std::string(param::name(h.parametrization)) + "\n";
+  // ALTA spells SCHLICK_VK "SCHLICK_VH" and knows no other name for it.
+  s += "#PARAM_IN " +
+       std::string(h.parametrization == param::Parametrization::kSchlickVk
+                       ? std::string_view("SCHLICK_VH")
+                       : param::name(h.parametrization)) +
+       "\n";
   const std::string out_name = param::alta_output_name(h.output_kind, h.units);
   if (!out_name.empty()) s += "#PARAM_OUT " + out_name + "\n";
   // ALTA's names fold units into the kind; say the units when they differ

@@ -58,8 +58,8 @@ struct MerlWriteSummary {
 // Writes one RGB dataset as a MERL file: each sample goes to the bin
 // nearest its position (any directional parametrization is converted to
 // RUSIN_TH_TD_PD first), cells no sample reaches are written as -1, and
-// values are unscaled so that reading a MERL file and writing it back gives
-// the same numbers.
+// values are unscaled so that reading the written file gives back exactly
+// the values written (the raw numbers within a few ulps: see SPEC.md).
 class MerlWriter : public stream::SampleSink {
  public:
   explicit MerlWriter(int fd, std::string name = "stdout");
