@@ -1,1 +1,18 @@
-# Benchmarks: see README.md in this folder.
+# Benchmarks: see README.md in this folder. They are not tests: nothing here
+# is run by ctest, and no figure here is asserted anywhere.
+
+# The generator of the benchmarks' MERL file, written apart from libalta so
+# that the MERL round trip is checked against code it does not share.
+add_executable(alta-bench-make-merl make_merl.cpp)
+target_link_libraries(alta-bench-make-merl PRIVATE CLI11::CLI11)
+target_compile_options(alta-bench-make-merl PRIVATE ${ALTA_WARNINGS})
+set_target_properties(alta-bench-make-merl PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# `cmake --build build --target bench` builds what run.sh needs and runs it.
+add_custom_target(bench
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${CMAKE_BINARY_DIR}
+  DEPENDS alta-bench-make-merl ${ALTA_TOOLS}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  USES_TERMINAL
+  COMMENT "Running the benchmarks (tests/bench/run.sh)")

@@ -1,0 +1,554 @@
+#!/usr/bin/env bash
+# Command-line tests of alta's tools: exit codes and error messages.
+#
+#   bash tests/cli/run.sh BINDIR
+#
+# Every failing run must exit with the documented code (alta(7)) and print
+# exactly one line on stderr, "alta-<tool>: error: ...", that names what went
+# wrong. Prints one line per check and "N passed, N failed"; exits 1 if any
+# check failed. Needs bash, coreutils and python3 (standard library only).
+set -u
+
+if [ $# -lt 1 ] || [ ! -d "$1" ]; then
+  echo "usage: bash $0 BINDIR" >&2
+  exit 2
+fi
+BIN=$(cd "$1" && pwd)
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+DATA=$(cd "$HERE/../data" && pwd)
+T=$(mktemp -d "${TMPDIR:-/tmp}/alta-cli.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+trap 'exit 130' INT TERM
+export LC_ALL=C
+# python3 through a version manager's shim can take a second to start: call
+# the interpreter itself.
+mkdir -p "$T/pybin"
+if py=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -x "$py" ]; then
+  ln -s "$py" "$T/pybin/python3"
+fi
+export PATH="$BIN:$T/pybin:$PATH" DATA T
+
+TOOLS="alta-read-merl alta-write-merl alta-read-text alta-write-text alta-reparam alta-clip alta-info"
+for t in $TOOLS; do
+  if [ ! -x "$BIN/$t" ]; then
+    echo "cli: $BIN/$t is missing; build first (cmake --build build)" >&2
+    exit 1
+  fi
+done
+
+passed=0
+failed=0
+failures=()
+
+pass() { passed=$((passed + 1)); echo "ok   $1"; }
+fail() {
+  failed=$((failed + 1))
+  failures+=("$1")
+  echo "FAIL $1"
+  shift
+  for line in "$@"; do echo "     $line"; done
+}
+
+# Runs a shell snippet with stdin from /dev/null (unless it redirects),
+# stdout to $T/out and stderr to $T/err; sets $rc.
+run() {
+  timeout 60 bash -c "$1" </dev/null >"$T/out" 2>"$T/err"
+  rc=$?
+}
+
+show_err() { head -c 2000 "$T/err" | sed 's/^/       | /'; }
+
+# expect_error NAME CODE TOOL FRAGMENT SNIPPET
+# The snippet must exit with CODE and print exactly one stderr line that
+# starts with "TOOL: error: " and contains FRAGMENT.
+expect_error() {
+  local name=$1 code=$2 tool=$3 frag=$4 snippet=$5
+  run "$snippet"
+  local lines first problem=""
+  lines=$(wc -l <"$T/err")
+  first=$(head -n 1 "$T/err")
+  if [ "$rc" -ne "$code" ]; then
+    problem="exit status $rc, expected $code"
+  elif [ "$lines" -ne 1 ] || [ "$(wc -c <"$T/err")" -ne $((${#first} + 1)) ]; then
+    problem="stderr is not exactly one line (it has $lines newline(s))"
+  elif [[ "$first" != "$tool: error: "* ]]; then
+    problem="stderr does not start with '$tool: error: '"
+  elif ! grep -qF -- "$frag" "$T/err"; then
+    problem="stderr does not mention '$frag'"
+  fi
+  if [ -z "$problem" ]; then
+    pass "$name"
+  else
+    fail "$name" "command: $snippet" "$problem; stderr:"
+    show_err
+  fi
+}
+
+# expect_ok NAME SNIPPET: exit 0 and nothing on stderr.
+expect_ok() {
+  local name=$1 snippet=$2
+  run "$snippet"
+  if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ]; then
+    pass "$name"
+  else
+    fail "$name" "command: $snippet" "exit status $rc (expected 0), stderr:"
+    show_err
+  fi
+}
+
+# expect_output NAME EXPECTED SNIPPET: exit 0, empty stderr, stdout exactly EXPECTED.
+expect_output() {
+  local name=$1 want=$2 snippet=$3
+  run "$snippet"
+  local got
+  got=$(cat "$T/out")
+  if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ] && [ "$got" == "$want" ]; then
+    pass "$name"
+  else
+    fail "$name" "command: $snippet" "exit status $rc (expected 0)" "expected stdout: $want" \
+      "got stdout: $(head -c 500 "$T/out")" "stderr:"
+    show_err
+  fi
+}
+
+# Frame boundaries of a stream: prints the end offset of every frame.
+cat >"$T/frames.py" <<'EOF'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+off = 0
+while off < len(data):
+    (count,) = struct.unpack_from("<I", data, off)
+    count += 1
+    sizes = struct.unpack_from("<%dI" % count, data, off + 4)
+    table = 4 * (1 + count)
+    table += table % 8
+    off += table + 8 * sum(sizes)
+    print(off)
+if off != len(data):
+    sys.exit("frames.py: the stream does not end on a frame boundary")
+EOF
+
+# Runs a command with its stdout on a pseudo-terminal (stdin from
+# /dev/null, stderr kept apart); copies what reached the terminal to stdout
+# and exits with the command's status. Uses script(1) from util-linux, or
+# python3's pty module where script is missing.
+cat >"$T/ptyrun.py" <<'EOF'
+import os, pty, subprocess, sys, threading
+master, slave = pty.openpty()
+seen = bytearray()
+def drain():
+    while True:
+        try:
+            b = os.read(master, 65536)
+        except OSError:
+            return
+        if not b:
+            return
+        seen.extend(b)
+reader = threading.Thread(target=drain, daemon=True)
+reader.start()
+p = subprocess.run(sys.argv[1:], stdin=subprocess.DEVNULL, stdout=slave)
+os.close(slave)
+reader.join(5)
+sys.stdout.buffer.write(bytes(seen))
+sys.exit(p.returncode if p.returncode >= 0 else 128 - p.returncode)
+EOF
+cat >"$T/ptyrun" <<'EOF'
+#!/usr/bin/env bash
+if command -v script >/dev/null 2>&1; then
+  err=$(mktemp "$T/pty-err.XXXXXX")
+  SHELL=/bin/bash script -qec "$(printf '%q ' "$@") 2>$(printf '%q' "$err")" /dev/null </dev/null
+  rc=$?
+  cat "$err" >&2
+  rm -f "$err"
+  exit $rc
+fi
+exec python3 "$T/ptyrun.py" "$@"
+EOF
+chmod +x "$T/ptyrun"
+export PTY="$T/ptyrun"
+
+# --- fixtures --------------------------------------------------------------
+
+TXT="$DATA/brdf_small_simu_two_layers_txt.alta"  # 29 samples, 3 -> 3
+GOLD="$DATA/gold-metallic-paint.alta"             # 8,100 samples
+TAPE="$DATA/retro-gray-tape.dat"                  # 7,405 samples, 3 -> 1
+mkdir -p "$T/in" "$T/o" "$T/junk"
+if ! alta-read-text "$TXT" >"$T/in/small.bin" 2>"$T/err" ||
+   ! alta-read-text "$TAPE" >"$T/in/tape.bin" 2>>"$T/err" ||
+   ! alta-read-text "$GOLD" >"$T/in/gold.bin" 2>>"$T/err"; then
+  echo "cli: cannot make the fixture streams with alta-read-text:" >&2
+  cat "$T/err" >&2
+  exit 1
+fi
+SMALL="$T/in/small.bin"
+export TXT GOLD TAPE SMALL
+mapfile -t ENDS < <(python3 "$T/frames.py" "$SMALL")
+if [ "${#ENDS[@]}" -lt 3 ]; then
+  echo "cli: the stream of $TXT has ${#ENDS[@]} frames; expected header, chunk(s), end" >&2
+  exit 1
+fi
+size=$(wc -c <"$SMALL")
+head -c $((size - 5)) "$SMALL" >"$T/in/cut-bytes.bin"
+head -c "${ENDS[0]}" "$SMALL" >"$T/in/header-only.bin"
+head -c "${ENDS[${#ENDS[@]} - 2]}" "$SMALL" >"$T/in/no-end.bin"
+# The End frame's last word is its sample count (29): make it disagree.
+python3 - "$SMALL" "$T/in/bad-count.bin" <<'EOF'
+import struct, sys
+b = bytearray(open(sys.argv[1], "rb").read())
+assert struct.unpack_from("<Q", b, len(b) - 8)[0] == 29, "End frame layout changed"
+struct.pack_into("<Q", b, len(b) - 8, 28)
+open(sys.argv[2], "wb").write(b)
+EOF
+# A dataset without its End, then a whole one.
+cat "$T/in/no-end.bin" "$SMALL" >"$T/in/header-in-dataset.bin"
+
+# Header fields patched in place: magic (8 bytes "ALTASTA1"), then
+# formatMajor (u16) and formatMinor (u16); the first u16 of the next word is
+# outputKind (alta.capnp's field order; checked before patching).
+python3 - "$SMALL" "$T/in" <<'EOF'
+import struct, sys
+b = bytes(open(sys.argv[1], "rb").read())
+m = b.find(b"ALTASTA1")
+assert m > 0 and struct.unpack_from("<HHIH", b, m + 8) == (1, 0, 3, 2), "header layout changed"
+def patched(name, offset, fmt, value):
+    c = bytearray(b)
+    struct.pack_into(fmt, c, offset, value)
+    open(sys.argv[2] + "/" + name, "wb").write(c)
+patched("major.bin", m + 8, "<H", 2)
+patched("minor.bin", m + 10, "<H", 7)
+patched("kind.bin", m + 16, "<H", 99)
+patched("hdr-x.bin", m, "<Q", 0x3141545341544c42)
+EOF
+# Frames that are not datasets: a Model frame (union member 3, an empty
+# struct) and a frame of a kind this alta does not know (member 4).
+printf '\x00\x00\x00\x00\x03\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x03\x00\x00\x00\x00\x00\x00\x00\xfc\xff\xff\xff\x00\x00\x00\x00' >"$T/in/model.bin"
+printf '\x00\x00\x00\x00\x03\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x04\x00\x00\x00\x00\x00\x00\x00\xfc\xff\xff\xff\x00\x00\x00\x00' >"$T/in/future.bin"
+
+# MERL-layout files: the 12-byte header 90 90 180, then zeros (sparse).
+printf '\x5a\x00\x00\x00\x5a\x00\x00\x00\xb4\x00\x00\x00' >"$T/in/merl-header"
+cp "$T/in/merl-header" "$T/in/merl-short.binary"
+head -c 1000 /dev/zero >>"$T/in/merl-short.binary"
+cp "$T/in/merl-header" "$T/in/merl-zero.binary"
+truncate -s 34992012 "$T/in/merl-zero.binary"
+cp "$T/in/merl-header" "$T/in/merl-long.binary"
+truncate -s 34992020 "$T/in/merl-long.binary"
+printf '\x5a\x00\x00\x00\x5a\x00\x00\x00\x5a\x00\x00\x00' >"$T/in/merl-dims.binary"
+truncate -s 34992012 "$T/in/merl-dims.binary"
+
+printf '#DIM 3 1\n#PARAM_IN RUSIN_TH_TD_PD\n0 0 0 1\n0 0.1 0 nan\n' >"$T/in/nan.alta"
+printf '#DIM 3 1\n#PARAM_IN RUSIN_TH_TD_PD\n0 0 0 1\n0 0.1 0 0.5\n0 0.2 0 inf\n' >"$T/in/inf.alta"
+printf '#DIM 3 1\n#PARAM_IN RUSIN_TH_TD_PD\n0 0 0 1\n0 0.1 0 0.5\n0 0.2 0.25\n' >"$T/in/short.alta"
+printf '#DIM 3 1\n#PARAM_IN RUSIN_TH_TD_PD\n0 0 0 1\n0 0.1 0 0.5 7\n' >"$T/in/long.alta"
+printf '#DIM 3 1\n#PARAM_IN RUSIN_TH_TD_PD\n0 0 0 1\n0 0.1x 0 0.5\n' >"$T/in/word.alta"
+printf '#DIM 3 1\n#PARAM_IN NOPE\n0 0 0 1\n' >"$T/in/param.alta"
+printf '#PARAM_IN RUSIN_TH_TD_PD\n0 0 0 1\n' >"$T/in/nodim.alta"
+printf '#DIM 1 1\n#VS 2\n1 2 3 1\n' >"$T/in/bounds.alta"
+printf '#DIM 1 1\n#VS 1\n1 2 0.5\n2 3 0.25\n' >"$T/in/vs1.alta"
+printf '\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff' >"$T/in/garbage.bin"
+: >"$T/in/empty"
+
+# --- truncated and corrupt streams ----------------------------------------
+
+expect_error "truncated stream (last bytes cut), file" 65 alta-info "truncated" \
+  'alta-info "$T/in/cut-bytes.bin"'
+expect_error "truncated stream (last bytes cut), pipe" 65 alta-info "truncated" \
+  'cat "$T/in/cut-bytes.bin" | alta-info'
+expect_error "truncated stream (header frame only), file" 65 alta-info "truncated" \
+  'alta-info < "$T/in/header-only.bin"'
+expect_error "truncated stream (header frame only), pipe" 65 alta-info "truncated" \
+  'cat "$T/in/header-only.bin" | alta-info'
+expect_error "truncated stream (End frame missing), pipe" 65 alta-write-text "truncated" \
+  'cat "$T/in/no-end.bin" | alta-write-text'
+expect_error "truncated stream (End count disagrees)" 65 alta-info "truncated" \
+  'alta-info "$T/in/bad-count.bin"'
+expect_error "truncated stream (new header inside a dataset)" 65 alta-info "truncated" \
+  'alta-info < "$T/in/header-in-dataset.bin"'
+expect_error "truncated stream through a filter" 65 alta-clip "truncated" \
+  'cat "$T/in/no-end.bin" | alta-clip --min 0,0,0 > /dev/null'
+expect_error "truncated upstream is detected downstream" 65 alta-info "truncated" \
+  'cat "$T/in/cut-bytes.bin" | alta-reparam --to CARTESIAN 2>/dev/null | alta-info'
+
+expect_error "stream of a newer major version" 65 alta-info "upgrade" \
+  'alta-info "$T/in/major.bin"'
+expect_output "stream of a newer minor version is read" "samples:         29" \
+  'alta-info "$T/in/minor.bin" | grep "^samples:"'
+expect_error "unknown output kind in a header" 65 alta-info "output kind" \
+  'alta-info "$T/in/kind.bin"'
+expect_error "wrong magic number names the problem" 65 alta-info "magic" \
+  'alta-info "$T/in/hdr-x.bin"'
+expect_output "Model frames between datasets are skipped" "2" \
+  'cat "$SMALL" "$T/in/model.bin" "$SMALL" "$T/in/model.bin" | alta-info | grep -c "^samples: *29$"'
+expect_output "a stream may start with Model frames" "samples:         29" \
+  'cat "$T/in/model.bin" "$SMALL" | alta-info | grep "^samples:"'
+run 'cat "$SMALL" "$T/in/future.bin" "$SMALL" | alta-info | grep -c "^samples: *29$"'
+if [ "$rc" -eq 0 ] && [ "$(cat "$T/out")" = 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -q '^alta-info: warning: .*newer alta' "$T/err"; then
+  pass "unknown frame kinds are skipped with one warning"
+else
+  fail "unknown frame kinds are skipped with one warning" \
+    "exit status $rc, stdout '$(head -c 100 "$T/out")', stderr:"
+  show_err
+fi
+expect_output "-q silences the warning" "2" \
+  'cat "$SMALL" "$T/in/future.bin" "$SMALL" | alta-info -q | grep -c "^samples: *29$"'
+
+# --- input of the wrong kind -----------------------------------------------
+
+expect_error "ALTA text where a stream is expected (stdin)" 65 alta-info "alta-read-text" \
+  'alta-info < "$TXT"'
+expect_error "ALTA text where a stream is expected (file)" 65 alta-write-text "alta-read-text" \
+  'alta-write-text "$GOLD"'
+expect_error "ALTA binary data where a stream is expected" 65 alta-info "alta-read-text" \
+  'alta-info < "$DATA/brdf_small_simu_two_layers_binary.alta"'
+expect_error "MERL file where a stream is expected" 65 alta-info "alta-read-merl" \
+  'alta-info "$T/in/merl-zero.binary"'
+expect_error "empty stream" 65 alta-info "empty" \
+  'alta-info < "$T/in/empty"'
+expect_error "empty pipe" 65 alta-clip "empty" \
+  'true | alta-clip'
+expect_error "garbage where a stream is expected" 65 alta-info "not an alta stream" \
+  'alta-info "$T/in/garbage.bin"'
+expect_error "stream where ALTA text is expected" 65 alta-read-text "alta stream" \
+  'alta-read-text "$SMALL"'
+expect_error "MERL file where ALTA text is expected" 65 alta-read-text "alta-read-merl" \
+  'alta-read-text "$T/in/merl-zero.binary"'
+expect_error "empty ALTA text" 65 alta-read-text "empty" \
+  'alta-read-text < "$T/in/empty"'
+
+# --- MERL files -----------------------------------------------------------
+
+expect_error "MERL file too short (file)" 65 alta-read-merl "34992012" \
+  'alta-read-merl "$T/in/merl-short.binary"'
+expect_error "MERL file too short (pipe)" 65 alta-read-merl "34992012" \
+  'cat "$T/in/merl-short.binary" | alta-read-merl'
+expect_error "MERL file too long (file)" 65 alta-read-merl "34992012" \
+  'alta-read-merl "$T/in/merl-long.binary"'
+expect_error "MERL file too long (pipe)" 65 alta-read-merl "34992012" \
+  'cat "$T/in/merl-long.binary" | alta-read-merl'
+expect_error "MERL header only" 65 alta-read-merl "34992012" \
+  'alta-read-merl "$T/in/merl-header"'
+expect_error "MERL file with other dimensions" 65 alta-read-merl "90 90 90" \
+  'alta-read-merl "$T/in/merl-dims.binary"'
+expect_error "ALTA text where a MERL file is expected" 65 alta-read-merl "alta-read-text" \
+  'alta-read-merl "$TXT"'
+expect_error "stream where a MERL file is expected" 65 alta-read-merl "not a MERL binary file" \
+  'alta-read-merl < "$SMALL"'
+expect_error "MERL writer given 1-channel data" 65 alta-write-merl "RGB" \
+  'alta-write-merl < "$T/in/tape.bin" > "$T/junk/tape.binary"'
+expect_error "MERL writer given non-directional data" 65 alta-write-merl "UNKNOWN_INPUT" \
+  'printf "#DIM 3 3\n1 2 3 4 5 6\n" | alta-read-text | alta-write-merl > "$T/junk/unknown.binary"'
+expect_ok "MERL file of zeros reads" \
+  'alta-read-merl "$T/in/merl-zero.binary" > /dev/null'
+
+# --- ALTA text data -------------------------------------------------------
+
+expect_error "NaN in text data names the line" 65 alta-read-text "line 4" \
+  'alta-read-text "$T/in/nan.alta" > /dev/null'
+expect_error "inf in text data names the line" 65 alta-read-text "line 5" \
+  'alta-read-text < "$T/in/inf.alta" > /dev/null'
+expect_error "short row in text data names the line" 65 alta-read-text "line 5" \
+  'alta-read-text "$T/in/short.alta" > /dev/null'
+expect_error "long row in text data names the line" 65 alta-read-text "line 4" \
+  'alta-read-text "$T/in/long.alta" > /dev/null'
+expect_error "word in text data names the line" 65 alta-read-text "line 4" \
+  'alta-read-text "$T/in/word.alta" > /dev/null'
+expect_error "unknown #PARAM_IN in text data" 65 alta-read-text "NOPE" \
+  'alta-read-text "$T/in/param.alta" > /dev/null'
+expect_error "unknown #PARAM_IN names the line" 65 alta-read-text "line 2" \
+  'alta-read-text "$T/in/param.alta" > /dev/null'
+expect_error "text data without #DIM" 65 alta-read-text "#DIM" \
+  'alta-read-text "$T/in/nodim.alta" > /dev/null'
+expect_error "#PARAM_IN and #DIM disagree" 65 alta-read-text "RUSIN_TH_TD" \
+  'printf "#DIM 3 3\n#PARAM_IN RUSIN_TH_TD\n1 2 3 4 5 6\n" | alta-read-text > /dev/null'
+expect_error "#VS 2 lower bound above upper bound" 65 alta-read-text "line 3" \
+  'alta-read-text "$T/in/bounds.alta" > /dev/null'
+expect_error "two datasets to one ALTA text file" 65 alta-write-text "more than one dataset" \
+  'cat "$SMALL" "$SMALL" | alta-write-text'
+expect_error "bounds to ALTA binary data" 65 alta-write-text "confidence" \
+  'alta-read-text "$T/in/vs1.alta" | alta-write-text --binary > "$T/junk/vs1.bin"'
+expect_error "truncated ALTA binary data" 65 alta-read-text "truncated" \
+  'head -c 1500 "$DATA/brdf_small_simu_two_layers_binary.alta" | alta-read-text > /dev/null'
+
+# --- parametrizations -----------------------------------------------------
+
+expect_error "unknown parametrization for --to" 64 alta-reparam "NOPE" \
+  'alta-reparam --to NOPE < "$SMALL" > /dev/null'
+expect_error "reparam without --to" 64 alta-reparam "--to" \
+  'alta-reparam < "$SMALL" > /dev/null'
+expect_error "--to without a value" 64 alta-reparam "--to" \
+  'alta-reparam --to < "$SMALL" > /dev/null'
+expect_error "reparam of UNKNOWN_INPUT data" 65 alta-reparam "UNKNOWN_INPUT" \
+  'alta-read-text "$DATA/Kirby2.dat" | alta-reparam --to CARTESIAN > /dev/null'
+
+# --- files that cannot be opened ------------------------------------------
+
+for t in alta-read-text alta-read-merl alta-info alta-write-text alta-write-merl alta-clip alta-reparam; do
+  extra=""
+  [ "$t" = alta-reparam ] && extra="--to CARTESIAN"
+  expect_error "missing input file ($t)" 66 "$t" "$T/no/such/file" \
+    "$t $extra \"\$T/no/such/file\" > /dev/null"
+done
+expect_error "directory as a stream input" 66 alta-info "directory" \
+  'alta-info "$T/in"'
+expect_error "directory as a text input" 66 alta-read-text "directory" \
+  'alta-read-text "$T/in" > /dev/null'
+
+# --- command lines --------------------------------------------------------
+
+for t in $TOOLS; do
+  expect_error "unknown option ($t)" 64 "$t" "--frobnicate" "$t --frobnicate < \"\$SMALL\" > /dev/null"
+done
+expect_error "two inputs" 64 alta-info "extra-arg" 'alta-info "$SMALL" extra-arg'
+expect_error "-o without a value" 64 alta-clip "-o" 'alta-clip < "$SMALL" -o'
+expect_error "--min with a non-number" 64 alta-clip "1x" \
+  'alta-clip --min 0,1x,0 < "$SMALL" > /dev/null'
+expect_error "--min with too few values" 64 alta-clip "--min" \
+  'alta-clip --min 0,0 < "$SMALL" > /dev/null'
+expect_error "--min with too many values" 64 alta-clip "--min" \
+  'alta-clip --min 0,0,0,0 < "$SMALL" > /dev/null'
+expect_error "--ymax with the wrong number of values" 64 alta-clip "--ymax" \
+  'alta-clip --ymax 1 < "$SMALL" > /dev/null'
+expect_error "--min with a NaN" 64 alta-clip "nan" \
+  'alta-clip --min nan,0,0 < "$SMALL" > /dev/null'
+expect_error "--min with an empty value" 64 alta-clip "--min" \
+  'alta-clip --min 0,,0 < "$SMALL" > /dev/null'
+
+for t in $TOOLS; do
+  run "$t --help"
+  if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ] && grep -q -- "--help" "$T/out" &&
+     grep -q -- "--output" "$T/out"; then
+    pass "--help ($t)"
+  else
+    fail "--help ($t)" "command: $t --help" "exit status $rc, expected 0 and usage on stdout; stderr:"
+    show_err
+  fi
+  run "$t --version"
+  if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ] && grep -q -- "^$t " "$T/out"; then
+    pass "--version ($t)"
+  else
+    fail "--version ($t)" "command: $t --version" \
+      "exit status $rc, expected 0 and '$t ...' on stdout; got: $(head -c 200 "$T/out")"
+  fi
+done
+
+# Negative numbers are option values, not options.
+expect_output "alta-clip --min -1,-1,-1 is accepted" "samples:         8100" \
+  'alta-clip --min -1,-1,-1 < "$T/in/gold.bin" | alta-info | grep "^samples:"'
+expect_output "alta-clip --min=-1,-1,-1 is accepted" "samples:         8100" \
+  'alta-clip --min=-1,-1,-1 < "$T/in/gold.bin" | alta-info | grep "^samples:"'
+expect_output "alta-clip --ymin -1,-1,-1 --max 1,-0.5,2 is accepted" "samples:         0" \
+  'alta-clip --ymin -1,-1,-1 --max 1,-0.5,2 < "$T/in/gold.bin" | alta-info | grep "^samples:"'
+expect_output "alta-clip --min -1e-3,-.5,-1 is accepted" "samples:         8100" \
+  'alta-clip --min -1e-3,-.5,-1 < "$T/in/gold.bin" | alta-info | grep "^samples:"'
+
+# --- outputs --------------------------------------------------------------
+
+for t in alta-read-text alta-read-merl alta-reparam alta-clip; do
+  case $t in
+    alta-read-text) cmd="alta-read-text \"\$TXT\"" ;;
+    alta-read-merl) cmd="alta-read-merl \"\$T/in/merl-zero.binary\"" ;;
+    alta-reparam) cmd="alta-reparam --to CARTESIAN \"\$SMALL\"" ;;
+    alta-clip) cmd="alta-clip \"\$SMALL\"" ;;
+  esac
+  expect_error "binary stream refused on a terminal ($t)" 73 "$t" "refusing to write" "\$PTY $cmd"
+  if [ -s "$T/out" ]; then
+    fail "nothing reaches the terminal ($t)" "command: $cmd" \
+      "$(wc -c <"$T/out") bytes reached the terminal"
+  fi
+done
+expect_error "MERL file refused on a terminal" 73 alta-write-merl "refusing to write" \
+  '$PTY alta-write-merl "$SMALL"'
+expect_error "ALTA binary data refused on a terminal" 73 alta-write-text "refusing to write" \
+  '$PTY alta-write-text --binary "$SMALL"'
+expect_ok "text to a terminal is fine (alta-info)" '$PTY alta-info "$SMALL" > /dev/null'
+expect_ok "text to a terminal is fine (alta-write-text)" '$PTY alta-write-text "$SMALL" > /dev/null'
+expect_ok "-o FILE with a terminal on stdout is fine" \
+  '$PTY alta-read-text -o "$T/o/pty.bin" "$TXT" && alta-info "$T/o/pty.bin" | grep -q "^samples: *29$"'
+
+expect_error "-o in a missing directory" 73 alta-read-text "$T/no/dir/x.bin" \
+  'alta-read-text -o "$T/no/dir/x.bin" "$TXT"'
+expect_error "-o in a missing directory (text output)" 73 alta-info "$T/no/dir/x.txt" \
+  'alta-info -o "$T/no/dir/x.txt" "$SMALL"'
+mkdir -p "$T/o/a-directory"
+expect_error "-o naming a directory" 73 alta-write-text "$T/o/a-directory" \
+  'alta-write-text -o "$T/o/a-directory" "$SMALL"'
+
+expect_error "stdout full (alta-write-text)" 74 alta-write-text "No space left" \
+  'alta-write-text "$SMALL" > /dev/full'
+expect_error "stdout full (alta-info)" 74 alta-info "No space left" \
+  'alta-info "$SMALL" > /dev/full'
+expect_error "stdout full (alta-read-text)" 74 alta-read-text "No space left" \
+  'alta-read-text "$GOLD" > /dev/full'
+expect_error "stdout full (alta-write-merl)" 74 alta-write-merl "No space left" \
+  'alta-read-merl "$T/in/merl-zero.binary" | alta-write-merl > /dev/full'
+expect_error "stdout full (alta-reparam --list)" 74 alta-reparam "No space left" \
+  'alta-reparam --list > /dev/full'
+
+# A closed downstream pipe ends a tool quietly: SIGPIPE (141) or 0, no message.
+quiet_pipe() {
+  local name=$1 snippet=$2
+  timeout 60 bash -c "$snippet"' 2>"$T/err" | head -c 10 > /dev/null; exit ${PIPESTATUS[0]}' </dev/null
+  rc=$?
+  if { [ "$rc" -eq 141 ] || [ "$rc" -eq 0 ]; } && [ ! -s "$T/err" ]; then
+    pass "$name"
+  else
+    fail "$name" "command: $snippet | head -c 10" "exit status $rc (expected 141 or 0), stderr:"
+    show_err
+  fi
+}
+quiet_pipe "closed pipe (alta-read-text)" 'alta-read-text "$TAPE"'
+quiet_pipe "closed pipe (alta-write-text)" 'alta-write-text "$T/in/gold.bin"'
+quiet_pipe "closed pipe (alta-reparam)" 'alta-reparam --to CARTESIAN "$T/in/gold.bin"'
+quiet_pipe "closed pipe (alta-clip)" 'alta-clip "$T/in/gold.bin"'
+quiet_pipe "closed pipe (alta-read-merl)" 'alta-read-merl "$T/in/merl-zero.binary"'
+quiet_pipe "closed pipe (alta-write-merl)" 'alta-write-merl "$T/in/gold.bin"'
+quiet_pipe "closed pipe with SIGPIPE ignored (alta-read-text)" \
+  'trap "" PIPE; alta-read-text "$TAPE"'
+
+# -o FILE: nothing is left behind by a failure; an existing FILE is kept.
+check_no_output() {
+  local name=$1
+  local left
+  left=$(cd "$T/o" && ls -A | grep -v '^keep$' | grep -v '^a-directory$' | grep -v '^pty.bin$')
+  if [ -z "$left" ]; then
+    pass "$name: nothing left behind"
+  else
+    fail "$name: nothing left behind" "files left in the output directory: $left"
+  fi
+  (cd "$T/o" && ls -A | grep -v '^keep$' | grep -v '^a-directory$' | grep -v '^pty.bin$' |
+     while read -r f; do rm -rf "$f"; done)
+}
+expect_error "-o FILE, bad input" 65 alta-read-text "line 4" \
+  'alta-read-text -o "$T/o/nan.bin" "$T/in/nan.alta"'
+check_no_output "-o FILE, bad input"
+expect_error "-o FILE, input ends part way (stream)" 65 alta-clip "truncated" \
+  'cat "$T/in/no-end.bin" | alta-clip -o "$T/o/clip.bin"'
+check_no_output "-o FILE, input ends part way (stream)"
+expect_error "-o FILE, input ends part way (text)" 65 alta-write-text "truncated" \
+  'alta-write-text -o "$T/o/small.alta" "$T/in/no-end.bin"'
+check_no_output "-o FILE, input ends part way (text)"
+expect_error "-o FILE, bad usage" 64 alta-reparam "NOPE" \
+  'alta-reparam --to NOPE -o "$T/o/re.bin" "$SMALL"'
+check_no_output "-o FILE, bad usage"
+echo keep >"$T/o/keep"
+expect_error "-o FILE, failure keeps an existing FILE" 65 alta-write-text "truncated" \
+  'alta-write-text -o "$T/o/keep" "$T/in/cut-bytes.bin"'
+if [ "$(cat "$T/o/keep")" = keep ]; then
+  pass "-o FILE, existing FILE unchanged"
+else
+  fail "-o FILE, existing FILE unchanged" "$T/o/keep was replaced by a failed run"
+fi
+check_no_output "-o FILE, failure keeps an existing FILE"
+expect_ok "-o FILE, success writes FILE" \
+  'alta-read-text -o "$T/o/ok.bin" "$TXT" && alta-info "$T/o/ok.bin" | grep -q "^samples: *29$"'
+rm -f "$T/o/ok.bin"
+check_no_output "-o FILE, success"
+
+echo
+echo "$passed passed, $failed failed"
+if [ "$failed" -gt 0 ]; then
+  printf '  failed: %s\n' "${failures[@]}"
+  exit 1
+fi
+exit 0

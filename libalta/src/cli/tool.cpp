@@ -127,6 +127,15 @@ int Tool::output_fd() {
     output_fd_ = 1;
     return output_fd_;
   }
+  struct stat st {};
+  if (::stat(output_path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // A device or a FIFO (-o /dev/null) is written in place.
+    output_fd_ = ::open(output_path_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (output_fd_ < 0)
+      throw CannotCreateError("cannot open " + in_quotes(output_path_) + ": " +
+                              std::strerror(errno));
+    return output_fd_;
+  }
   // Written beside the target and renamed on success, so that a failed run
   // never leaves a partial file under the name the user asked for.
   temp_path_ = output_path_ + ".tmp" + std::to_string(::getpid());
