@@ -193,7 +193,7 @@ head -c $((size - 5)) "$SMALL" >"$T/in/cut-bytes.bin"
 head -c "${ENDS[0]}" "$SMALL" >"$T/in/header-only.bin"
 head -c "${ENDS[${#ENDS[@]} - 2]}" "$SMALL" >"$T/in/no-end.bin"
 # The End frame's last word is its sample count (29): make it disagree.
-python3 - "$SMALL" "$T/in/bad-count.bin" <<'EOF'
+python3 - "$SMALL" "$T/in/bad-count.bin" <<'EOF' || exit 1
 import struct, sys
 b = bytearray(open(sys.argv[1], "rb").read())
 assert struct.unpack_from("<Q", b, len(b) - 8)[0] == 29, "End frame layout changed"
@@ -206,7 +206,7 @@ cat "$T/in/no-end.bin" "$SMALL" >"$T/in/header-in-dataset.bin"
 # Header fields patched in place: magic (8 bytes "ALTASTA1"), then
 # formatMajor (u16) and formatMinor (u16); the first u16 of the next word is
 # outputKind (alta.capnp's field order; checked before patching).
-python3 - "$SMALL" "$T/in" <<'EOF'
+python3 - "$SMALL" "$T/in" <<'EOF' || exit 1
 import struct, sys
 b = bytes(open(sys.argv[1], "rb").read())
 m = b.find(b"ALTASTA1")

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -225,7 +226,9 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
     if (!item.empty() && item.front() == '+') ++b;
     double v = 0;
     auto [ptr, ec] = std::from_chars(b, item.data() + item.size(), v);
-    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size())
+    // Infinities are kept (--max inf,0.8,inf leaves a coordinate
+    // unbounded); NaN compares false with everything and bounds nothing.
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || std::isnan(v))
       throw UsageError("invalid number " + in_quotes(item) + " in " + option + " " + in_quotes(text));
     out.push_back(v);
     start = comma + 1;

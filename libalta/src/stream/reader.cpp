@@ -262,7 +262,9 @@ bool StreamReader::Impl::next_frame() {
                                frame.getHeader().getMagic() == alta::wire::MAGIC;
         if (!header_ok && kind_ != alta::wire::Frame::MODEL)
           throw DataError(name_ + " is not an alta stream: " +
-                          describe_guess(guess_content(source_->first_bytes(4096))));
+                          (kind_ == alta::wire::Frame::HEADER
+                               ? std::string("its first frame has the wrong magic number")
+                               : std::string("its first frame is not a dataset header")));
         first_frame_ = false;
       }
       switch (kind_) {
