@@ -26,17 +26,16 @@ void Reparametrizer::append(const stream::SampleView& v) {
   coords_.resize(v.count * static_cast<std::size_t>(dim));
   if (from_ == Parametrization::kCartesian) {
     from_cartesian(to_, v.inputs.data(), v.count, coords_.data());
+  } else if (to_ == Parametrization::kCartesian) {
+    to_cartesian(from_, v.inputs.data(), v.count, coords_.data());
   } else {
     directions_.resize(v.count * kCartesianDim);
     to_cartesian(from_, v.inputs.data(), v.count, directions_.data());
-    if (to_ == Parametrization::kCartesian)
-      coords_ = directions_;
-    else
-      from_cartesian(to_, directions_.data(), v.count, coords_.data());
+    from_cartesian(to_, directions_.data(), v.count, coords_.data());
   }
   stream::SampleView out = v;
   out.dim_in = dim;
-  out.inputs = coords_;
+  out.inputs = std::span<const double>(coords_.data(), v.count * static_cast<std::size_t>(dim));
   next_.append(out);
 }
 

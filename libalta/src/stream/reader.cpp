@@ -106,7 +106,7 @@ class MappedSource : public FrameSource {
   // Gives back pages of frames already consumed, so that the resident size
   // stays bounded whatever the size of the file.
   void release_consumed() {
-    constexpr std::size_t kStep = std::size_t{16} << 20;
+    constexpr std::size_t kStep = std::size_t{2} << 20;
     const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
     const std::size_t upto = offset_ / page * page;
     if (upto >= released_ + kStep || (upto > released_ && offset_ == size_)) {

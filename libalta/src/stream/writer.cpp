@@ -8,6 +8,7 @@
 
 #include <bit>
 #include <cstring>
+#include <span>
 #include <vector>
 
 #include "alta/error.h"
@@ -36,8 +37,13 @@ class StreamWriter::Impl {
   }
 
   void write_pending_chunk() {
-    const std::size_t n = pending_.size();
-    if (n == 0) return;
+    if (pending_.size() == 0) return;
+    write_chunk(pending_.view());
+    pending_.clear();
+  }
+
+  void write_chunk(const SampleView& samples) {
+    const std::size_t n = samples.count;
     const std::size_t din = static_cast<std::size_t>(header_.dim_in);
     const std::size_t dout = static_cast<std::size_t>(header_.dim_out);
     const bool bounds = header_.has_bounds();
@@ -46,18 +52,17 @@ class StreamWriter::Impl {
       capnp::MallocMessageBuilder message(first_segment(words));
       auto chunk = message.initRoot<alta::wire::Frame>().initChunk();
       chunk.setCount(static_cast<std::uint32_t>(n));
-      fill(chunk.initInputs(static_cast<unsigned>(n * din)), pending_.inputs());
-      fill(chunk.initValues(static_cast<unsigned>(n * dout)), pending_.values());
+      fill(chunk.initInputs(static_cast<unsigned>(n * din)), samples.inputs.first(n * din));
+      fill(chunk.initValues(static_cast<unsigned>(n * dout)), samples.values.first(n * dout));
       if (bounds) {
-        fill(chunk.initLower(static_cast<unsigned>(n * dout)), pending_.lower());
-        fill(chunk.initUpper(static_cast<unsigned>(n * dout)), pending_.upper());
+        fill(chunk.initLower(static_cast<unsigned>(n * dout)), samples.lower.first(n * dout));
+        fill(chunk.initUpper(static_cast<unsigned>(n * dout)), samples.upper.first(n * dout));
       }
       write(message);
     }
-    pending_.clear();
   }
 
-  static void fill(capnp::List<double>::Builder list, const std::vector<double>& from) {
+  static void fill(capnp::List<double>::Builder list, std::span<const double> from) {
     if (from.empty()) return;
     if constexpr (std::endian::native == std::endian::little) {
       // The list's storage is the message's own memory; the reader view is
@@ -109,6 +114,17 @@ void StreamWriter::append(const SampleView& s) {
   const std::size_t dout = static_cast<std::size_t>(s.dim_out);
   std::size_t done = 0;
   while (done < s.count) {
+    if (p.size() == 0 && s.count - done >= kChunkSamples) {
+      // A whole chunk's worth: straight into a frame, without regrouping.
+      auto slice = [&](std::span<const double> a, std::size_t dim) {
+        return a.empty() ? a : a.subspan(done * dim, kChunkSamples * dim);
+      };
+      impl_->write_chunk({kChunkSamples, s.dim_in, s.dim_out, slice(s.inputs, din),
+                          slice(s.values, dout), slice(s.lower, dout), slice(s.upper, dout)});
+      done += kChunkSamples;
+      impl_->samples_written_ += kChunkSamples;
+      continue;
+    }
     const std::size_t take = std::min(s.count - done, kChunkSamples - p.size());
     auto copy = [&](std::span<const double> from, std::vector<double>& to, std::size_t dim) {
       if (from.empty()) return;
