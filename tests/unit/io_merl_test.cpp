@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "alta/error.h"
 #include "alta/io/merl.h"
@@ -23,7 +24,8 @@ std::string make_merl(std::size_t* valid_cells) {
   std::string bytes(kMerlFileBytes, '\0');
   const std::int32_t dims[3] = {90, 90, 180};
   std::memcpy(bytes.data(), dims, 12);
-  auto* planes = reinterpret_cast<double*>(bytes.data() + 12);
+  // The planes start at byte 12, not aligned for doubles: fill a copy.
+  std::vector<double> planes(3 * kMerlCells);
   *valid_cells = 0;
   for (int i = 0; i < 90; ++i)
     for (int j = 0; j < 90; ++j)
@@ -37,6 +39,7 @@ std::string make_merl(std::size_t* valid_cells) {
           planes[c * kMerlCells + cell] = invalid ? -1.0 : 0.001 * (i + 1) * (c + 1) + j * 1e-5 + kk * 1e-7;
         *valid_cells += !invalid;
       }
+  std::memcpy(bytes.data() + 12, planes.data(), planes.size() * sizeof(double));
   return bytes;
 }
 
@@ -86,8 +89,9 @@ std::string write_merl(const SampleCollector::Dataset& d, MerlWriteSummary* s = 
 void expect_same_values(const std::string& got, const std::string& want,
                         bool skip_degenerate = false) {
   ASSERT_EQ(got.substr(0, 12), want.substr(0, 12));
-  const auto* g = reinterpret_cast<const double*>(got.data() + 12);
-  const auto* w = reinterpret_cast<const double*>(want.data() + 12);
+  std::vector<double> g(3 * kMerlCells), w(3 * kMerlCells);
+  std::memcpy(g.data(), got.data() + 12, g.size() * sizeof(double));
+  std::memcpy(w.data(), want.data() + 12, w.size() * sizeof(double));
   std::size_t differing_values = 0, far_raw = 0;
   for (std::size_t c = 0; c < 3; ++c)
     for (std::size_t cell = 0; cell < kMerlCells; ++cell) {
