@@ -58,8 +58,8 @@ target_include_directories(alta
 target_compile_definitions(alta PRIVATE
   ALTA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(alta
-  PUBLIC Eigen3::Eigen CLI11::CLI11
-  PRIVATE CapnProto::capnp CapnProto::kj)
+  PUBLIC Eigen3::Eigen CLI11::CLI11 Ceres::ceres
+  PRIVATE CapnProto::capnp CapnProto::capnp-json CapnProto::kj)
 target_compile_options(alta PRIVATE ${ALTA_WARNINGS})
 set_target_properties(alta PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -83,7 +83,48 @@ struct End {
   sampleCount @0 :UInt64;
 }
 
-# A fitted or hand-written model. Its fields are added, additively, by the
-# model and fitting work; tools that do not use models skip these frames.
+# A fitted or hand-written model: a sum of terms, each a lobe times factors
+# (alta-models(7)), evaluated on directions. Tools that do not use models
+# skip these frames.
 struct Model {
+  magic @0 :UInt64;              # the constant `magic`, as in Header
+  formatMajor @1 :UInt16;
+  formatMinor @2 :UInt16;
+  expression @3 :Text;           # e.g. "lambert + beckmann"; informational
+  channels @4 :UInt32;           # values per evaluation
+  outputKind @5 :OutputKind;
+  units @6 :Units;
+  terms @7 :List(ModelTerm);
+  fit @8 :FitSummary;            # empty fitter: not fitted
+  history @9 :List(Text);
+  metadata @10 :List(Entry);
+}
+
+struct ModelTerm {
+  factors @0 :List(ModelComponent);  # the lobe first
+}
+
+struct ModelComponent {
+  type @0 :Text;                 # component name, e.g. "beckmann"
+  parameters @1 :List(ModelParameter);
+}
+
+struct ModelParameter {
+  name @0 :Text;
+  values @1 :List(Float64);      # one (shared) or one per channel
+  lower @2 :Float64 = -inf;
+  upper @3 :Float64 = inf;
+  fixed @4 :Bool;
+}
+
+struct FitSummary {
+  fitter @0 :Text;
+  metric @1 :Text;
+  termination @2 :Text;
+  converged @3 :Bool;
+  iterations @4 :UInt32;
+  initialCost @5 :Float64;       # sum of squared residuals under the metric
+  finalCost @6 :Float64;
+  seconds @7 :Float64;
+  samples @8 :UInt64;
 }

@@ -54,12 +54,6 @@ Tool::Tool(std::string name, std::string summary, InputKind input, OutputKind ou
   app_.add_option("-o,--output", output_path_,
                   "Write to FILE instead of standard output (replaced only on success)")
       ->type_name("FILE");
-  if (input_kind_ != InputKind::kNone)
-    app_.add_option("input", input_path_,
-                    input_kind_ == InputKind::kStream
-                        ? "Input alta stream; - or none for standard input"
-                        : "Input file; - or none for standard input")
-        ->type_name("FILE");
   app_.footer("Exit status: 0 success, 64 bad usage, 65 bad data, 66 cannot open input, "
               "73 cannot create output, 74 read/write error, 70 internal error. See alta(7).");
 }
@@ -75,6 +69,13 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
     if (i) command_line_ += ' ';
     command_line_ += i == 0 ? name_ : shell_quote(argv[i]);
   }
+  // Added last so that a tool's own positionals (alta-eval MODEL) come first.
+  if (input_kind_ != InputKind::kNone && !app_.get_option_no_throw("input"))
+    app_.add_option("input", input_path_,
+                    input_kind_ == InputKind::kStream
+                        ? "Input alta stream; - or none for standard input"
+                        : "Input file; - or none for standard input")
+        ->type_name("FILE");
   try {
     app_.parse(argc, argv);
   } catch (const CLI::Success& e) {

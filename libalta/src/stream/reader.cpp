@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "alta/error.h"
+#include "stream/model_frame.h"
 #include "stream/sniff.h"
 #include "stream/wire.h"
 
@@ -210,6 +211,7 @@ class StreamReader::Impl {
   alta::wire::Frame::Which kind_ = alta::wire::Frame::HEADER;
   std::vector<double> scratch_[4];
   std::function<void(const std::string&)> warning_;
+  std::function<void(const ModelFrame&)> model_handler_;
 };
 
 StreamReader::Impl::Impl(const std::string& path) {
@@ -273,7 +275,11 @@ bool StreamReader::Impl::next_frame() {
         case alta::wire::Frame::END:
           return true;
         case alta::wire::Frame::MODEL:
-          ++models_skipped_;
+          if (model_handler_) {
+            model_handler_(ModelFrame{frame.getModel()});
+          } else {
+            ++models_skipped_;
+          }
           continue;
         default:
           if (warning_) warning_("skipping a frame of a kind this alta does not know (" +
@@ -389,6 +395,9 @@ bool StreamReader::next_chunk(SampleView& view) { return impl_->next_chunk(view)
 const std::string& StreamReader::name() const { return impl_->name_; }
 std::uint64_t StreamReader::samples_read() const { return impl_->samples_read_; }
 std::uint64_t StreamReader::models_skipped() const { return impl_->models_skipped_; }
+void StreamReader::set_model_handler(std::function<void(const ModelFrame&)> handler) {
+  impl_->model_handler_ = std::move(handler);
+}
 void StreamReader::set_warning_handler(std::function<void(const std::string&)> handler) {
   impl_->warning_ = std::move(handler);
 }

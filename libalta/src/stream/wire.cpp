@@ -3,7 +3,6 @@
 #include "alta/error.h"
 
 namespace alta::stream::wire_io {
-namespace {
 
 alta::wire::OutputKind to_wire(param::OutputKind k) {
   using W = alta::wire::OutputKind;
@@ -75,8 +74,6 @@ Confidence from_wire(alta::wire::Confidence c) {
 }
 
 std::string text(capnp::Text::Reader t) { return std::string(t.cStr(), t.size()); }
-
-}  // namespace
 
 void to_wire(const Header& h, alta::wire::Header::Builder out) {
   out.setMagic(alta::wire::MAGIC);

@@ -14,6 +14,15 @@ namespace alta::stream::wire_io {
 
 void to_wire(const Header& header, alta::wire::Header::Builder out);
 
+alta::wire::OutputKind to_wire(param::OutputKind kind);
+alta::wire::Units to_wire(param::Units units);
+alta::wire::Confidence to_wire(Confidence confidence);
+// These throw DataError for enumerants of a newer alta.
+param::OutputKind from_wire(alta::wire::OutputKind kind);
+param::Units from_wire(alta::wire::Units units);
+Confidence from_wire(alta::wire::Confidence confidence);
+std::string text(capnp::Text::Reader t);
+
 // Throws DataError when the header is not valid or comes from a newer major
 // version of the format.
 Header from_wire(alta::wire::Header::Reader in);

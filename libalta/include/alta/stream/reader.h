@@ -26,6 +26,9 @@
 
 namespace alta::stream {
 
+// A model frame, opaque here: alta::model reads its content.
+class ModelFrame;
+
 class StreamReader {
  public:
   // path "-" reads standard input. Throws NoInputError when the file cannot
@@ -55,6 +58,9 @@ class StreamReader {
   // Called with a message for things worth a warning (frames of a kind
   // this alta does not know are skipped). By default they are dropped.
   void set_warning_handler(std::function<void(const std::string&)> handler);
+
+  // Called with every model frame; without a handler they are skipped.
+  void set_model_handler(std::function<void(const ModelFrame&)> handler);
 
   class Impl;
 

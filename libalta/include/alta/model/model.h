@@ -1,0 +1,159 @@
+// A model: a sum of terms, each a lobe times factors, with named
+// parameters, per channel or shared across channels.
+//
+//   auto m = Model::parse("lambert + beckmann", 3);   // RGB
+//   m.evaluate(geometry, rgb);                        // current values
+//
+// A fitter sees only the model's free parameters, as one flat vector x
+// (free_count() values, named by free_names()); fixed parameters are
+// constants. evaluate<T>(x, ...) computes every channel from x for any
+// scalar type, so that the same code gives values and Jacobians.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "alta/error.h"
+#include "alta/model/component.h"
+#include "alta/model/geometry.h"
+#include "alta/stream/header.h"
+
+namespace alta::model {
+
+struct Parameter {
+  std::string name;
+  std::vector<double> values;  // one (shared) or one per channel
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool fixed = false;
+  bool shared() const { return values.size() == 1; }
+};
+
+struct ComponentInstance {
+  const Component* component = nullptr;
+  std::string label;  // "beckmann", or "beckmann_2" for a second one
+  std::vector<Parameter> parameters;
+};
+
+struct Term {
+  std::vector<ComponentInstance> factors;  // the lobe first, then its factors
+};
+
+// What a fit did, stored with the model it produced.
+struct FitSummary {
+  std::string fitter;
+  std::string metric;
+  std::string termination;
+  bool converged = false;
+  int iterations = 0;
+  double initial_cost = 0;
+  double final_cost = 0;
+  double seconds = 0;
+  std::uint64_t samples = 0;
+  bool empty() const { return fitter.empty(); }
+};
+
+// Where a model's values live and where it came from.
+struct ModelOrigin {
+  param::OutputKind output_kind = param::OutputKind::kUnspecified;
+  param::Units units = param::Units::kUnspecified;
+  std::vector<std::string> history;
+  std::vector<stream::MetadataEntry> metadata;
+};
+
+class Model {
+ public:
+  // Parses 'lambert + ggx*schlick*smith' for data with `channels` values
+  // per sample. Throws UsageError naming an unknown component or a term
+  // without exactly one lobe.
+  static Model parse(const std::string& expression, int channels);
+
+  std::string expression() const;
+  int channels() const { return channels_; }
+  const std::vector<Term>& terms() const { return terms_; }
+
+  // The parameter "label.name" ("beckmann.alpha"), or "name" when only one
+  // component has it. Throws UsageError naming the choices otherwise.
+  Parameter& parameter(const std::string& qualified_name);
+  const Parameter& parameter(const std::string& qualified_name) const;
+  // Every parameter, as "label.name", in model order.
+  std::vector<std::string> parameter_names() const;
+
+  // Makes a parameter shared (one value, the mean of the channels') or per
+  // channel (the shared value copied to every channel).
+  void set_shared(const std::string& qualified_name, bool shared);
+
+  // The free parameters, flattened: "lambert.kd[0]" ... "beckmann.alpha".
+  int free_count() const { return static_cast<int>(free_slots_.size()); }
+  std::vector<std::string> free_names() const;
+  void get_free(double* x) const;
+  void set_free(const double* x);
+  void free_bounds(double* lower, double* upper) const;
+
+  // Every channel of the model at g, from the free parameters x.
+  template <class T>
+  void evaluate(const T* x, const Geometry& g, T* out) const;
+  // Every channel at g, with the parameters' current values.
+  void evaluate(const Geometry& g, double* out) const;
+
+  ModelOrigin& origin() { return origin_; }
+  const ModelOrigin& origin() const { return origin_; }
+  FitSummary& fit_summary() { return fit_; }
+  const FitSummary& fit_summary() const { return fit_; }
+
+  // Recomputes the free-parameter layout after parameters were changed
+  // (fixed, shared, values replaced). Called by every mutator here.
+  void relayout();
+
+  // For readers of model files: builds a model from its terms.
+  static Model from_terms(std::vector<Term> terms, int channels);
+
+ private:
+  // Where one channel's value of one parameter comes from: x[slot] when
+  // slot >= 0, else the constant.
+  struct Source {
+    int slot;
+    double constant;
+  };
+  struct FreeSlot {
+    std::size_t term, factor, parameter;
+    int channel;  // -1: shared
+  };
+
+  int channels_ = 1;
+  std::vector<Term> terms_;
+  FitSummary fit_;
+  ModelOrigin origin_;
+  std::vector<FreeSlot> free_slots_;
+  // sources_[offsets_[term][factor] + channel * nparams + k]
+  std::vector<std::vector<std::size_t>> offsets_;
+  std::vector<Source> sources_;
+  std::vector<double> current_;  // the free parameters' values
+};
+
+inline constexpr int kMaxComponentParameters = 16;
+
+template <class T>
+void Model::evaluate(const T* x, const Geometry& g, T* out) const {
+  std::array<T, kMaxComponentParameters> p;
+  for (int c = 0; c < channels_; ++c) {
+    T sum(0.0);
+    for (std::size_t t = 0; t < terms_.size(); ++t) {
+      const auto& factors = terms_[t].factors;
+      T product(1.0);
+      for (std::size_t f = 0; f < factors.size(); ++f) {
+        const std::size_t n = factors[f].parameters.size();
+        const Source* src = &sources_[offsets_[t][f] + static_cast<std::size_t>(c) * n];
+        for (std::size_t k = 0; k < n; ++k)
+          p[k] = src[k].slot >= 0 ? x[src[k].slot] : T(src[k].constant);
+        product *= factors[f].component->evaluate(p.data(), g);
+      }
+      sum += product;
+    }
+    out[c] = sum;
+  }
+}
+
+}  // namespace alta::model

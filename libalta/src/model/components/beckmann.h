@@ -1,0 +1,32 @@
+// beckmann: ALTA's Beckmann lobe (nonlinear_function_beckmann), so that
+// ALTA's fits read back as they were:
+//   ks * exp((cos^2 th - 1) / (alpha^2 cos^2 th)) / (4 pi alpha^2 cos^4 th).
+// It is the Beckmann distribution divided by 4, without the 1 / (cos_i
+// cos_o), shadowing or Fresnel factors of a microfacet model.
+#pragma once
+
+#include "model/components/common.h"
+
+namespace alta::model {
+
+struct Beckmann : ComponentOf<Beckmann> {
+  static const ComponentInfo& info_of() {
+    static const ComponentInfo info{
+        "beckmann",
+        ComponentKind::kLobe,
+        {{"ks", 0.5, 0.0, detail::kInf, true, "specular albedo"},
+         {"alpha", 0.3, 1e-4, 10.0, false, "roughness (RMS slope)"}},
+        "ks * exp((cos^2 th - 1) / (alpha^2 cos^2 th)) / (4 pi alpha^2 cos^4 th)"};
+    return info;
+  }
+  template <class T>
+  static T evaluate(const T* p, const Geometry& g) {
+    using std::exp;
+    const double c2 = g.cos_h * g.cos_h;
+    if (!(g.cos_h > 0)) return T(0.0);
+    const T a2 = p[1] * p[1];
+    return p[0] * exp((c2 - 1.0) / (a2 * c2)) * detail::recip((4.0 * detail::kPi * c2 * c2) * a2);
+  }
+};
+
+}  // namespace alta::model

@@ -1,0 +1,216 @@
+#include "alta/model/model_file.h"
+
+#include <capnp/compat/json.h>
+#include <capnp/message.h>
+#include <capnp/serialize.h>
+#include <kj/io.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "alta/error.h"
+#include "alta/stream/reader.h"
+#include "io/input_file.h"
+#include "stream/model_frame.h"
+#include "stream/sniff.h"
+#include "stream/wire.h"
+#include "util/text.h"
+
+namespace alta::model {
+namespace {
+
+namespace wire_io = stream::wire_io;
+
+void to_wire(const Model& m, alta::wire::Model::Builder out) {
+  out.setMagic(alta::wire::MAGIC);
+  out.setFormatMajor(alta::wire::FORMAT_MAJOR);
+  out.setFormatMinor(alta::wire::FORMAT_MINOR);
+  out.setExpression(m.expression());
+  out.setChannels(static_cast<std::uint32_t>(m.channels()));
+  out.setOutputKind(wire_io::to_wire(m.origin().output_kind));
+  out.setUnits(wire_io::to_wire(m.origin().units));
+  auto terms = out.initTerms(static_cast<unsigned>(m.terms().size()));
+  for (unsigned t = 0; t < terms.size(); ++t) {
+    const auto& factors = m.terms()[t].factors;
+    auto wf = terms[t].initFactors(static_cast<unsigned>(factors.size()));
+    for (unsigned f = 0; f < wf.size(); ++f) {
+      wf[f].setType(factors[f].component->info().name);
+      const auto& params = factors[f].parameters;
+      auto wp = wf[f].initParameters(static_cast<unsigned>(params.size()));
+      for (unsigned k = 0; k < wp.size(); ++k) {
+        wp[k].setName(params[k].name);
+        auto v = wp[k].initValues(static_cast<unsigned>(params[k].values.size()));
+        for (unsigned i = 0; i < v.size(); ++i) v.set(i, params[k].values[i]);
+        wp[k].setLower(params[k].lower);
+        wp[k].setUpper(params[k].upper);
+        wp[k].setFixed(params[k].fixed);
+      }
+    }
+  }
+  const auto& s = m.fit_summary();
+  auto fs = out.initFit();
+  fs.setFitter(s.fitter);
+  fs.setMetric(s.metric);
+  fs.setTermination(s.termination);
+  fs.setConverged(s.converged);
+  fs.setIterations(static_cast<std::uint32_t>(std::max(0, s.iterations)));
+  fs.setInitialCost(s.initial_cost);
+  fs.setFinalCost(s.final_cost);
+  fs.setSeconds(s.seconds);
+  fs.setSamples(s.samples);
+  auto hist = out.initHistory(static_cast<unsigned>(m.origin().history.size()));
+  for (unsigned i = 0; i < hist.size(); ++i) hist.set(i, m.origin().history[i]);
+  auto md = out.initMetadata(static_cast<unsigned>(m.origin().metadata.size()));
+  for (unsigned i = 0; i < md.size(); ++i) {
+    md[i].setKey(m.origin().metadata[i].key);
+    md[i].setValue(m.origin().metadata[i].value);
+  }
+}
+
+Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
+  if (in.getFormatMajor() > alta::wire::FORMAT_MAJOR)
+    throw DataError(where + " holds a model in format " + std::to_string(in.getFormatMajor()) +
+                    ", newer than this alta's: upgrade alta");
+  const int channels = static_cast<int>(in.getChannels());
+  if (channels < 1 || channels > stream::kMaxDimOut)
+    throw DataError(where + ": a model needs 1 to " + std::to_string(stream::kMaxDimOut) +
+                    " channels, not " + std::to_string(in.getChannels()));
+  std::vector<Term> terms;
+  for (auto wt : in.getTerms()) {
+    Term term;
+    for (auto wf : wt.getFactors()) {
+      const std::string type = wire_io::text(wf.getType());
+      const Component* c = find_component(type);
+      if (!c) throw DataError(where + ": unknown model component " + in_quotes(type));
+      ComponentInstance inst;
+      inst.component = c;
+      const auto& infos = c->info().parameters;
+      for (const auto& info : infos) {
+        Parameter p;
+        p.name = info.name;
+        p.values.assign(info.per_channel ? static_cast<std::size_t>(channels) : 1, info.initial);
+        p.lower = info.lower;
+        p.upper = info.upper;
+        inst.parameters.push_back(p);
+      }
+      for (auto wp : wf.getParameters()) {
+        const std::string name = wire_io::text(wp.getName());
+        auto it = std::find_if(inst.parameters.begin(), inst.parameters.end(),
+                               [&](const Parameter& p) { return util::iequals(p.name, name); });
+        if (it == inst.parameters.end())
+          throw DataError(where + ": component " + type + " has no parameter " + in_quotes(name));
+        std::vector<double> values;
+        for (double v : wp.getValues()) values.push_back(v);
+        if (values.size() != 1 && values.size() != static_cast<std::size_t>(channels))
+          throw DataError(where + ": parameter " + type + "." + name + " has " +
+                          std::to_string(values.size()) + " values; give 1 (shared) or " +
+                          std::to_string(channels) + " (one per channel)");
+        for (double v : values)
+          if (!std::isfinite(v))
+            throw DataError(where + ": parameter " + type + "." + name + " is not finite");
+        it->values = values;
+        // The schema's defaults (unbounded) mean "not given": the
+        // component's own bounds stay, so hand-written files can omit them.
+        if (wp.getLower() != -std::numeric_limits<double>::infinity()) it->lower = wp.getLower();
+        if (wp.getUpper() != std::numeric_limits<double>::infinity()) it->upper = wp.getUpper();
+        it->fixed = wp.getFixed();
+      }
+      if (c->info().kind == ComponentKind::kLobe)
+        term.factors.insert(term.factors.begin(), std::move(inst));
+      else
+        term.factors.push_back(std::move(inst));
+    }
+    if (term.factors.empty() || term.factors.front().component->info().kind != ComponentKind::kLobe)
+      throw DataError(where + ": a model term has no lobe");
+    terms.push_back(std::move(term));
+  }
+  if (terms.empty()) throw DataError(where + ": the model has no terms");
+  Model m = Model::from_terms(std::move(terms), channels);
+  m.origin().output_kind = wire_io::from_wire(in.getOutputKind());
+  m.origin().units = wire_io::from_wire(in.getUnits());
+  for (auto h : in.getHistory()) m.origin().history.push_back(wire_io::text(h));
+  for (auto e : in.getMetadata())
+    m.origin().metadata.push_back({wire_io::text(e.getKey()), wire_io::text(e.getValue())});
+  auto fs = in.getFit();
+  auto& s = m.fit_summary();
+  s.fitter = wire_io::text(fs.getFitter());
+  s.metric = wire_io::text(fs.getMetric());
+  s.termination = wire_io::text(fs.getTermination());
+  s.converged = fs.getConverged();
+  s.iterations = static_cast<int>(fs.getIterations());
+  s.initial_cost = fs.getInitialCost();
+  s.final_cost = fs.getFinalCost();
+  s.seconds = fs.getSeconds();
+  s.samples = fs.getSamples();
+  return m;
+}
+
+}  // namespace
+
+Model read_model(const std::string& path) {
+  std::string head;
+  {
+    io::InputFile probe(path);
+    head = std::string(probe.peek(4096));
+    const auto guess = stream::guess_content(head);
+    if (guess == stream::ContentGuess::kJson) {
+      std::string_view line;
+      // Read the whole (small) JSON file.
+      std::string all;
+      while (probe.next_line(line)) {
+        all.append(line);
+        all.push_back('\n');
+      }
+      capnp::JsonCodec codec;
+      capnp::MallocMessageBuilder message;
+      auto frame = message.initRoot<alta::wire::Frame>();
+      const std::string where = probe.name();
+      try {
+        codec.decode(kj::StringPtr(all.c_str()), frame);
+      } catch (const kj::Exception& e) {
+        throw DataError(where + " is not a valid JSON model: " + e.getDescription().cStr());
+      }
+      if (!frame.isModel()) throw DataError(where + " is JSON but holds no \"model\"");
+      return from_wire(frame.getModel().asReader(), where);
+    }
+    if (guess != stream::ContentGuess::kAltaStream)
+      throw DataError(probe.name() + " is not a model file: " +
+                      stream::describe_guess(guess));
+  }
+  stream::StreamReader reader(path);
+  std::optional<Model> found;
+  reader.set_model_handler([&](const stream::ModelFrame& f) {
+    if (!found) found = from_wire(f.model, reader.name());
+  });
+  stream::Header h;
+  stream::SampleView v;
+  while (!found && reader.next_dataset(h))
+    while (reader.next_chunk(v)) {
+    }
+  if (!found) throw DataError(reader.name() + " holds no model; alta-fit writes one");
+  return std::move(*found);
+}
+
+void write_model(const Model& m, int fd) {
+  capnp::MallocMessageBuilder message;
+  to_wire(m, message.initRoot<alta::wire::Frame>().initModel());
+  try {
+    kj::FdOutputStream out(fd);
+    capnp::writeMessage(out, message);
+  } catch (const kj::Exception& e) {
+    throw IoError(std::string("cannot write the model: ") + e.getDescription().cStr());
+  }
+}
+
+std::string model_to_json(const Model& m) {
+  capnp::MallocMessageBuilder message;
+  to_wire(m, message.initRoot<alta::wire::Frame>().initModel());
+  capnp::JsonCodec codec;
+  codec.setPrettyPrint(true);
+  auto text = codec.encode(message.getRoot<alta::wire::Frame>().asReader());
+  return std::string(text.cStr()) + "\n";
+}
+
+}  // namespace alta::model

@@ -1,0 +1,92 @@
+// alta-fit: fit an analytic model to a stream of BRDF samples.
+#include <cmath>
+#include <numbers>
+
+#include "alta/cli/tool.h"
+#include "alta/error.h"
+#include "alta/fit/fitter.h"
+#include "alta/io/number_format.h"
+#include "alta/model/model_file.h"
+
+namespace {
+
+struct Options {
+  std::string model;
+  std::string metric = "l2";
+  double max_theta_degrees = -1;
+  std::vector<std::string> fix, shared, per_channel;
+  bool require_convergence = false;
+  alta::fit::FitOptions fit;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("-m,--model", o.model, "Model to fit, e.g. 'lambert + beckmann' (alta-models(7))")
+      ->required()
+      ->type_name("EXPR");
+  app.add_option("--fitter", o.fit.fitter, "Fitter: ceres")->type_name("NAME");
+  app.add_option("--metric", o.metric, "Metric: l2, relative, log, cosine")->type_name("NAME");
+  app.add_option("--max-theta", o.max_theta_degrees,
+                 "Leave out samples with theta_i or theta_o above DEG degrees "
+                 "(default: 80 for the cosine metric, none otherwise)")
+      ->type_name("DEG");
+  app.add_option("--max-iterations", o.fit.max_iterations, "Iteration limit")->type_name("N");
+  app.add_option("--threads", o.fit.threads, "Threads evaluating the model")->type_name("N");
+  app.add_option("--fix", o.fix, "Keep parameter NAME (e.g. beckmann.alpha) at its value")
+      ->type_name("NAME");
+  app.add_option("--shared", o.shared, "Fit one value of NAME for every channel")
+      ->type_name("NAME");
+  app.add_option("--per-channel", o.per_channel, "Fit one value of NAME per channel")
+      ->type_name("NAME");
+  app.add_flag("--require-convergence", o.require_convergence,
+               "Exit with status 1 when the fit does not converge");
+}
+
+void run(alta::cli::Tool& tool, Options& o) {
+  o.fit.metric = alta::fit::parse_metric(o.metric);
+  if (o.max_theta_degrees >= 0) o.fit.max_theta = o.max_theta_degrees * std::numbers::pi / 180;
+  o.fit.validate();
+  alta::stream::Header header;
+  alta::stream::SampleBlock samples;
+  if (!alta::stream::read_dataset(tool.input_stream(), header, samples))
+    throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+  auto model = alta::model::Model::parse(o.model, header.dim_out);
+  for (const auto& n : o.shared) model.set_shared(n, true);
+  for (const auto& n : o.per_channel) model.set_shared(n, false);
+  for (const auto& n : o.fix) model.parameter(n).fixed = true;
+  model.relayout();
+  const auto data = alta::fit::FitData::from_samples(header, samples);
+  const auto s = alta::fit::fit(model, data, o.fit);
+  model.origin().output_kind = header.output_kind;
+  model.origin().units = header.units;
+  model.origin().history = header.history;
+  model.origin().history.push_back(tool.command_line());
+  model.origin().metadata = header.metadata;
+  tool.verbose("fitter " + s.fitter + ", metric " + s.metric + ", " + std::to_string(s.samples) +
+               " samples: cost " + alta::io::format_double(s.initial_cost) + " -> " +
+               alta::io::format_double(s.final_cost) + " in " + std::to_string(s.iterations) +
+               " iterations, " + alta::io::format_double(std::round(s.seconds * 1000) / 1000) +
+               " s; " + s.termination);
+  if (tool.verbosity() > 0) {
+    std::vector<double> x(static_cast<std::size_t>(model.free_count()));
+    model.get_free(x.data());
+    const auto names = model.free_names();
+    for (std::size_t i = 0; i < names.size(); ++i)
+      tool.verbose("  " + names[i] + " = " + alta::io::format_double(x[i]));
+  }
+  alta::model::write_model(model, tool.output_fd());
+  if (!s.converged) {
+    if (o.require_convergence)
+      throw alta::Error(alta::ExitCode::kNegativeAnswer,
+                        "the fit did not converge: " + s.termination);
+    tool.warn("the fit did not converge: " + s.termination);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  alta::cli::Tool tool("alta-fit", "Fit an analytic BRDF model to a stream of samples");
+  Options options;
+  add_options(tool.app(), options);
+  return tool.run(argc, argv, [&] { run(tool, options); });
+}
