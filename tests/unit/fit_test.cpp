@@ -72,7 +72,6 @@ TEST(Fit, FixedAndSharedParametersAreRespected) {
 TEST(Fit, RejectsEmptyDataAndBadOptions) {
   auto m = model::Model::parse("lambert", 1);
   FitData empty;
-  empty.channels = 1;
   EXPECT_THROW(fit(m, empty, FitOptions{}), DataError);
   FitOptions bad;
   bad.fitter = "nope";

@@ -45,16 +45,15 @@ void run(alta::cli::Tool& tool, Options& o) {
   o.fit.metric = alta::fit::parse_metric(o.metric);
   if (o.max_theta_degrees >= 0) o.fit.max_theta = o.max_theta_degrees * std::numbers::pi / 180;
   o.fit.validate();
-  alta::stream::Header header;
-  alta::stream::SampleBlock samples;
-  if (!alta::stream::read_dataset(tool.input_stream(), header, samples))
+  alta::fit::FitData data;
+  if (!data.read(tool.input_stream()))
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+  const auto& header = data.header();
   auto model = alta::model::Model::parse(o.model, header.dim_out);
   for (const auto& n : o.shared) model.set_shared(n, true);
   for (const auto& n : o.per_channel) model.set_shared(n, false);
   for (const auto& n : o.fix) model.parameter(n).fixed = true;
   model.relayout();
-  const auto data = alta::fit::FitData::from_samples(header, samples);
   const auto s = alta::fit::fit(model, data, o.fit);
   model.origin().output_kind = header.output_kind;
   model.origin().units = header.units;

@@ -73,16 +73,16 @@ class BlockCost final : public ceres::CostFunction {
  private:
   bool sum_of_squares(const double* x, double* ss) const {
     const auto& d = *problem_.data;
-    const int channels = d.channels;
+    const int channels = d.channels();
     std::vector<double> f(static_cast<std::size_t>(channels));
     double sum = 0;
     for (std::size_t i = begin_; i < end_; ++i) {
       const std::size_t s = problem_.samples[i];
-      const double* dir = d.directions.data() + 6 * s;
-      const auto g = model::Geometry::from_cartesian(dir);
+      const auto g = model::Geometry::from_cartesian(d.direction(s));
       problem_.model->evaluate<double>(x, g, f.data());
+      const double* y = d.value(s);
       for (int c = 0; c < channels; ++c) {
-        const double r = residual(problem_.metric, f[c], d.values[s * channels + c], g.cos_i);
+        const double r = residual(problem_.metric, f[c], y[c], g.cos_i);
         sum += r * r;
       }
     }
@@ -93,22 +93,26 @@ class BlockCost final : public ceres::CostFunction {
   template <class J>
   bool accumulate(const double* x, Eigen::MatrixXd& gram) const {
     const auto& d = *problem_.data;
-    const int channels = d.channels;
+    const int channels = d.channels();
     std::vector<J> xj(static_cast<std::size_t>(p_));
     for (int i = 0; i < p_; ++i) xj[i] = J(x[i], i);
     std::vector<J> f(static_cast<std::size_t>(channels));
-    Eigen::Matrix<double, Eigen::Dynamic, 1> row(p_ + 1);
+    // [J r] of the whole block, one column per residual, then one product:
+    // much faster than a rank-one update per residual.
+    Eigen::MatrixXd rows(p_ + 1, static_cast<Eigen::Index>((end_ - begin_) * channels));
+    Eigen::Index col = 0;
     for (std::size_t i = begin_; i < end_; ++i) {
       const std::size_t s = problem_.samples[i];
-      const auto g = model::Geometry::from_cartesian(d.directions.data() + 6 * s);
+      const auto g = model::Geometry::from_cartesian(d.direction(s));
       problem_.model->evaluate<J>(xj.data(), g, f.data());
-      for (int c = 0; c < channels; ++c) {
-        const J r = residual(problem_.metric, f[c], d.values[s * channels + c], g.cos_i);
-        for (int k = 0; k < p_; ++k) row[k] = r.v[k];
-        row[p_] = r.a;
-        gram.selfadjointView<Eigen::Upper>().rankUpdate(row);
+      const double* y = d.value(s);
+      for (int c = 0; c < channels; ++c, ++col) {
+        const J r = residual(problem_.metric, f[c], y[c], g.cos_i);
+        for (int k = 0; k < p_; ++k) rows(k, col) = r.v[k];
+        rows(p_, col) = r.a;
       }
     }
+    gram.selfadjointView<Eigen::Upper>().rankUpdate(rows);
     return gram.allFinite();
   }
 
@@ -125,10 +129,10 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   Problem problem{&model, &data, options.metric, {}};
   SampleFilter filter{std::cos(options.effective_max_theta())};
   if (options.effective_max_theta() >= std::numbers::pi / 2) filter.min_cos = -2;
-  for (std::size_t s = 0; s < data.count; ++s)
-    if (filter.keep(data.directions.data() + 6 * s)) problem.samples.push_back(s);
+  for (std::size_t s = 0; s < data.count(); ++s)
+    if (filter.keep(data.direction(s))) problem.samples.push_back(s);
   if (problem.samples.empty())
-    throw DataError(data.count == 0 ? std::string("the data holds no sample to fit")
+    throw DataError(data.count() == 0 ? std::string("the data holds no sample to fit")
                                     : "no sample is within --max-theta of the normal");
 
   const int p = model.free_count();

@@ -48,9 +48,9 @@ double FitOptions::effective_max_theta() const {
 
 model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions& options) {
   options.validate();
-  if (data.channels != model.channels())
+  if (data.count() > 0 && data.channels() != model.channels())
     throw DataError("the model has " + std::to_string(model.channels()) +
-                    " channels but the data has " + std::to_string(data.channels));
+                    " channels but the data has " + std::to_string(data.channels()));
   if (model.free_count() == 0) throw UsageError("every parameter is fixed: nothing to fit");
   model::FitSummary s = fit_with_ceres(model, data, options);
   model.fit_summary() = s;

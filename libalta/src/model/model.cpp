@@ -108,6 +108,7 @@ std::string Model::expression() const {
 void Model::relayout() {
   free_slots_.clear();
   sources_.clear();
+  scaled_shape_.clear();
   offsets_.assign(terms_.size(), {});
   for (std::size_t t = 0; t < terms_.size(); ++t) {
     for (std::size_t f = 0; f < terms_[t].factors.size(); ++f) {
@@ -128,6 +129,9 @@ void Model::relayout() {
           if (!p.fixed) free_slots_.push_back({t, f, k, p.shared() ? -1 : static_cast<int>(v)});
         }
       }
+      bool others_shared = n > 0;  // and the first is the scale
+      for (std::size_t k = 1; k < n; ++k) others_shared &= inst.parameters[k].shared();
+      scaled_shape_.push_back(inst.component->info().scaled_by_first && others_shared);
       offsets_[t].push_back(sources_.size());
       for (int c = 0; c < channels_; ++c)
         for (std::size_t k = 0; k < n; ++k) {

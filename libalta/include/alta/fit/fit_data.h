@@ -1,25 +1,48 @@
 // Samples prepared for fitting: converted once to directions, so that a
 // model is evaluated without any parametrization conversion in the loop.
+//
+// Samples are kept in blocks of stream::kChunkSamples, as they arrive from
+// a stream, so that preparing a million samples copies each number once and
+// never reallocates.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
 #include "alta/stream/header.h"
+#include "alta/stream/reader.h"
 #include "alta/stream/samples.h"
 
 namespace alta::fit {
 
-struct FitData {
-  std::size_t count = 0;
-  int channels = 0;
-  std::vector<double> directions;  // count * 6, CARTESIAN (V then L)
-  std::vector<double> values;      // count * channels
-  stream::Header header;           // of the dataset the samples came from
-
-  // Converts a dataset's samples. Throws DataError when its
-  // parametrization is not directional, or a value is not finite.
+class FitData {
+ public:
+  // Reads the next dataset of reader. Returns false at the end of the
+  // stream. Throws DataError when its parametrization is not directional
+  // or a value is not finite.
+  bool read(stream::StreamReader& reader);
+  // Converts samples already in memory.
   static FitData from_samples(const stream::Header& header, const stream::SampleBlock& samples);
+
+  std::size_t count() const { return count_; }
+  int channels() const { return header_.dim_out; }
+  const stream::Header& header() const { return header_; }
+  // CARTESIAN directions of sample s: V then L.
+  const double* direction(std::size_t s) const {
+    return directions_[s / stream::kChunkSamples].data() + 6 * (s % stream::kChunkSamples);
+  }
+  const double* value(std::size_t s) const {
+    return values_[s / stream::kChunkSamples].data() +
+           static_cast<std::size_t>(channels()) * (s % stream::kChunkSamples);
+  }
+
+ private:
+  void begin(const stream::Header& header);
+  void append(const stream::SampleView& samples);
+
+  stream::Header header_;
+  std::size_t count_ = 0;
+  std::vector<std::vector<double>> directions_, values_;
 };
 
 }  // namespace alta::fit

@@ -44,6 +44,10 @@ struct ComponentInfo {
   ComponentKind kind = ComponentKind::kLobe;
   std::vector<ParameterInfo> parameters;
   std::string formula;  // for alta-models(7) and --help
+  // f(p) = p[0] * f(1, p[1], ...): the first parameter is a scale (an
+  // albedo). When the others are shared, the model evaluates the shape once
+  // per sample and scales it per channel.
+  bool scaled_by_first = false;
 };
 
 // The scalar types models are evaluated with: values, and Jets wide enough

@@ -131,22 +131,47 @@ class Model {
   std::vector<std::vector<std::size_t>> offsets_;
   std::vector<Source> sources_;
   std::vector<double> current_;  // the free parameters' values
+  // Per component in model order: scaled by its first parameter, with every
+  // other parameter shared across channels.
+  std::vector<bool> scaled_shape_;
 };
 
 inline constexpr int kMaxComponentParameters = 16;
+inline constexpr std::size_t kMaxCachedShapes = 8;
 
 template <class T>
 void Model::evaluate(const T* x, const Geometry& g, T* out) const {
   std::array<T, kMaxComponentParameters> p;
+  // Shapes of the components scaled by their first parameter, evaluated on
+  // the first channel and reused by the others.
+  std::array<T, kMaxCachedShapes> shape;
+  std::size_t flat = 0;
   for (int c = 0; c < channels_; ++c) {
     T sum(0.0);
+    flat = 0;
     for (std::size_t t = 0; t < terms_.size(); ++t) {
       const auto& factors = terms_[t].factors;
       T product(1.0);
-      for (std::size_t f = 0; f < factors.size(); ++f) {
+      for (std::size_t f = 0; f < factors.size(); ++f, ++flat) {
         const std::size_t n = factors[f].parameters.size();
         const Source* src = &sources_[offsets_[t][f] + static_cast<std::size_t>(c) * n];
-        for (std::size_t k = 0; k < n; ++k)
+        if (n == 0) {
+          product *= factors[f].component->evaluate(p.data(), g);
+          continue;
+        }
+        const T scale = src[0].slot >= 0 ? x[src[0].slot] : T(src[0].constant);
+        if (flat < kMaxCachedShapes && scaled_shape_[flat]) {
+          if (c == 0) {
+            p[0] = T(1.0);
+            for (std::size_t k = 1; k < n; ++k)
+              p[k] = src[k].slot >= 0 ? x[src[k].slot] : T(src[k].constant);
+            shape[flat] = factors[f].component->evaluate(p.data(), g);
+          }
+          product *= scale * shape[flat];
+          continue;
+        }
+        p[0] = scale;
+        for (std::size_t k = 1; k < n; ++k)
           p[k] = src[k].slot >= 0 ? x[src[k].slot] : T(src[k].constant);
         product *= factors[f].component->evaluate(p.data(), g);
       }
