@@ -90,6 +90,13 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
     finish_output();
     return 0;
   } catch (const Error& e) {
+    // A negative answer (a comparison over tolerance) is a result, not a
+    // failure: its output stands, and its message is no error.
+    if (e.code() == ExitCode::kNegativeAnswer) {
+      finish_output();
+      std::cerr << name_ << ": " << e.what() << '\n';
+      return static_cast<int>(e.code());
+    }
     discard_output();
     std::cerr << name_ << ": error: " << e.what() << '\n';
     return static_cast<int>(e.code());

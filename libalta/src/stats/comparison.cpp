@@ -1,0 +1,157 @@
+#include "alta/stats/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "alta/error.h"
+#include "alta/io/number_format.h"
+#include "alta/param/parametrization.h"
+#include "util/text.h"
+
+namespace alta::stats {
+namespace {
+
+// Walks a dataset's chunks sample by sample.
+struct Cursor {
+  stream::StreamReader& reader;
+  stream::SampleView view;
+  std::size_t at = 0;
+  bool done = false;
+  // Samples available in the current chunk, reading the next when empty.
+  std::size_t available() {
+    while (!done && at == view.count) {
+      at = 0;
+      if (!reader.next_chunk(view)) done = true;
+    }
+    return done ? 0 : view.count - at;
+  }
+};
+
+}  // namespace
+
+Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
+                   const CompareOptions& options) {
+  stream::Header ha, hb;
+  if (!ra.next_dataset(ha)) throw DataError(ra.name() + " holds no dataset");
+  if (!rb.next_dataset(hb)) throw DataError(rb.name() + " holds no dataset");
+  if (ha.dim_out != hb.dim_out)
+    throw DataError(ra.name() + " has " + std::to_string(ha.dim_out) + " values per sample but " +
+                    rb.name() + " has " + std::to_string(hb.dim_out));
+  if (ha.dim_in != hb.dim_in || ha.parametrization != hb.parametrization)
+    throw DataError(ra.name() + " and " + rb.name() +
+                    " are in different parametrizations; convert one with alta-reparam");
+  Comparison c;
+  c.channels = ha.dim_out;
+  c.rms.assign(static_cast<std::size_t>(c.channels), 0.0);
+  c.directional = param::is_directional(ha.parametrization);
+  const double min_cos = std::cos(options.max_theta);
+  const auto din = static_cast<std::size_t>(ha.dim_in);
+  const auto dout = static_cast<std::size_t>(ha.dim_out);
+  double sum_sq = 0, sum_rel = 0, sum_log = 0, sum_cos = 0;
+  std::uint64_t rel_count = 0;
+  std::vector<double> dirs;
+  Cursor a{ra, {}, 0, false}, b{rb, {}, 0, false};
+  for (;;) {
+    const std::size_t na = a.available(), nb = b.available();
+    if (na == 0 || nb == 0) {
+      if (na != nb)
+        throw DataError((na ? rb.name() : ra.name()) + " ends after " +
+                        std::to_string(c.samples) + " samples, before " +
+                        (na ? ra.name() : rb.name()));
+      break;
+    }
+    const std::size_t n = std::min(na, nb);
+    if (c.directional) {
+      dirs.resize(n * param::kCartesianDim);
+      param::to_cartesian(ha.parametrization, a.view.input(a.at), n, dirs.data());
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* xa = a.view.input(a.at + i);
+      const double* xb = b.view.input(b.at + i);
+      for (std::size_t k = 0; k < din; ++k)
+        if (!(std::abs(xa[k] - xb[k]) <= options.position_tolerance * (1 + std::abs(xa[k]))))
+          throw DataError("sample " + std::to_string(c.samples + i + 1) + " is at " +
+                          io::format_double(xa[k]) + " in " + ra.name() + " but at " +
+                          io::format_double(xb[k]) + " in " + rb.name() +
+                          " (coordinate " + std::to_string(k) + "): the positions differ");
+      const double* ya = a.view.value(a.at + i);
+      const double* yb = b.view.value(b.at + i);
+      const double cos_i = c.directional ? dirs[6 * i + 5] : 1.0;
+      const bool in_cosine = c.directional && dirs[6 * i + 2] >= min_cos && cos_i >= min_cos;
+      double norm = 0, cos_norm = 0;
+      for (std::size_t ch = 0; ch < dout; ++ch) {
+        const double d = ya[ch] - yb[ch];
+        norm += d * d;
+        c.rms[ch] += d * d;
+        c.linf = std::max(c.linf, std::abs(d));
+        if (ya[ch] != 0) {
+          sum_rel += (d / ya[ch]) * (d / ya[ch]);
+          ++rel_count;
+        }
+        if (c.directional) {
+          const double l = std::log1p(ya[ch] * cos_i) - std::log1p(yb[ch] * cos_i);
+          sum_log += l * l;
+          cos_norm += d * cos_i * d * cos_i;
+        }
+      }
+      sum_sq += norm;
+      if (in_cosine) {
+        sum_cos += cos_norm;
+        ++c.cosine_samples;
+      }
+    }
+    a.at += n;
+    b.at += n;
+    c.samples += n;
+  }
+  if (c.samples == 0) throw DataError("the datasets hold no sample to compare");
+  const double ns = static_cast<double>(c.samples);
+  c.l2 = std::sqrt(sum_sq / ns);
+  for (auto& r : c.rms) r = std::sqrt(r / ns);
+  c.relative = rel_count ? std::sqrt(sum_rel / static_cast<double>(rel_count)) : 0;
+  if (c.directional) {
+    c.log_rms = std::sqrt(sum_log / (ns * static_cast<double>(dout)));
+    c.cosine = c.cosine_samples ? std::sqrt(sum_cos / static_cast<double>(c.cosine_samples)) : 0;
+  }
+  return c;
+}
+
+double metric_value(const Comparison& c, const std::string& m) {
+  if (util::iequals(m, "l2")) return c.l2;
+  if (util::iequals(m, "linf")) return c.linf;
+  if (util::iequals(m, "relative")) return c.relative;
+  if (util::iequals(m, "rms")) return *std::max_element(c.rms.begin(), c.rms.end());
+  if (util::iequals(m, "log") || util::iequals(m, "cosine")) {
+    if (!c.directional)
+      throw DataError("the " + m + " metric needs directional data, not UNKNOWN_INPUT");
+    return util::iequals(m, "log") ? c.log_rms : c.cosine;
+  }
+  throw UsageError("unknown metric " + in_quotes(m) + "; known: l2, linf, rms, relative, log, cosine");
+}
+
+std::string format_comparison(const Comparison& c) {
+  std::string s;
+  auto line = [&](const std::string& k, double v) { s += k + " " + io::format_double(v) + "\n"; };
+  s += "samples  " + std::to_string(c.samples) + "\n";
+  line("l2      ", c.l2);
+  line("linf    ", c.linf);
+  for (std::size_t i = 0; i < c.rms.size(); ++i) line("rms[" + std::to_string(i) + "]  ", c.rms[i]);
+  line("relative", c.relative);
+  if (c.directional) {
+    line("log     ", c.log_rms);
+    line("cosine  ", c.cosine);
+  }
+  return s;
+}
+
+std::string comparison_json(const Comparison& c) {
+  std::string s = "{\"samples\": " + std::to_string(c.samples) + ", \"l2\": " + io::format_double(c.l2) +
+                  ", \"linf\": " + io::format_double(c.linf) + ", \"rms\": [";
+  for (std::size_t i = 0; i < c.rms.size(); ++i) s += (i ? ", " : "") + io::format_double(c.rms[i]);
+  s += "], \"relative\": " + io::format_double(c.relative);
+  if (c.directional)
+    s += ", \"log\": " + io::format_double(c.log_rms) + ", \"cosine\": " + io::format_double(c.cosine);
+  return s + "}\n";
+}
+
+}  // namespace alta::stats
