@@ -1,7 +1,8 @@
 # bash completion for alta's tools.
 #
 # Each tool's options, as its --help lists them; parametrization names after
-# --to, from 'alta-reparam --list'; file names for inputs and -o.
+# --to, from 'alta-reparam --list'; metric and fitter names after --metric
+# and --fitter; file names for inputs, models and -o.
 # tests/cli/docs.sh checks that every option of every tool is here.
 #
 # bash-completion loads completions by command name: install this file (or a
@@ -39,6 +40,11 @@ _alta() {
     alta-reparam) opts="$common --to --list" ;;
     alta-clip) opts="$common --min --max --ymin --ymax" ;;
     alta-info) opts="$common" ;;
+    alta-fit)
+      opts="$common -m --model --fitter --metric --max-theta --max-iterations --threads"
+      opts+=" --fix --shared --per-channel --require-convergence"
+      ;;
+    alta-eval) opts="$common" ;;
     *) return 0 ;;
   esac
 
@@ -57,6 +63,18 @@ _alta() {
       # Comma-separated numbers: nothing to complete.
       return 0
       ;;
+    --metric)
+      mapfile -t COMPREPLY < <(compgen -W "l2 relative log cosine" -- "${cur,,}")
+      return 0
+      ;;
+    --fitter)
+      mapfile -t COMPREPLY < <(compgen -W "ceres" -- "${cur,,}")
+      return 0
+      ;;
+    -m | --model | --max-theta | --max-iterations | --threads | --fix | --shared | --per-channel)
+      # A model expression, a number or a parameter name: free text.
+      return 0
+      ;;
   esac
 
   if [[ $cur == -* ]]; then
@@ -67,4 +85,4 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-text alta-write-text \
-  alta-reparam alta-clip alta-info
+  alta-reparam alta-clip alta-info alta-fit alta-eval

@@ -1,6 +1,7 @@
 // alta-fit: fit an analytic model to a stream of BRDF samples.
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "alta/cli/tool.h"
 #include "alta/error.h"
@@ -31,24 +32,38 @@ void add_options(CLI::App& app, Options& o) {
       ->type_name("DEG");
   app.add_option("--max-iterations", o.fit.max_iterations, "Iteration limit")->type_name("N");
   app.add_option("--threads", o.fit.threads, "Threads evaluating the model")->type_name("N");
-  app.add_option("--fix", o.fix, "Keep parameter NAME (e.g. beckmann.alpha) at its value")
-      ->type_name("NAME");
-  app.add_option("--shared", o.shared, "Fit one value of NAME for every channel")
-      ->type_name("NAME");
-  app.add_option("--per-channel", o.per_channel, "Fit one value of NAME per channel")
-      ->type_name("NAME");
+  // One name per occurrence (or several, comma-separated), so that a file
+  // argument after --fix NAME stays the input.
+  for (auto [flag, list, help] :
+       {std::tuple{"--fix", &o.fix, "Keep parameter NAME (e.g. beckmann.alpha) at its value"},
+        std::tuple{"--shared", &o.shared, "Fit one value of NAME for every channel"},
+        std::tuple{"--per-channel", &o.per_channel, "Fit one value of NAME per channel"}})
+    app.add_option(flag, *list, help)
+        ->type_name("NAME")
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->delimiter(',');
   app.add_flag("--require-convergence", o.require_convergence,
                "Exit with status 1 when the fit does not converge");
 }
 
 void run(alta::cli::Tool& tool, Options& o) {
   o.fit.metric = alta::fit::parse_metric(o.metric);
-  if (o.max_theta_degrees >= 0) o.fit.max_theta = o.max_theta_degrees * std::numbers::pi / 180;
+  if (tool.app().count("--max-theta")) {
+    if (!(o.max_theta_degrees > 0 && o.max_theta_degrees <= 90))
+      throw alta::UsageError("--max-theta must be in (0, 90] degrees, not " +
+                             alta::io::format_double(o.max_theta_degrees));
+    o.fit.max_theta = o.max_theta_degrees * std::numbers::pi / 180;
+  }
   o.fit.validate();
+  // Say what is wrong with the model before reading any data.
+  alta::model::Model::parse(o.model, 1);
   alta::fit::FitData data;
   if (!data.read(tool.input_stream()))
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
   const auto& header = data.header();
+  if (alta::stream::Header next; tool.input_stream().next_dataset(next))
+    tool.warn("the stream holds more than one dataset; only the first is fitted");
   auto model = alta::model::Model::parse(o.model, header.dim_out);
   for (const auto& n : o.shared) model.set_shared(n, true);
   for (const auto& n : o.per_channel) model.set_shared(n, false);

@@ -4,6 +4,11 @@
 #include <capnp/message.h>
 #include <capnp/serialize.h>
 #include <kj/io.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 
 #include <algorithm>
 #include <cmath>
@@ -149,7 +154,40 @@ Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
 
 }  // namespace
 
+namespace {
+
+// Standard input, copied to an unlinked temporary file: a model file is
+// probed for its form before it is read, which a pipe cannot allow.
+class StdinCopy {
+ public:
+  StdinCopy() {
+    char name[] = "/tmp/alta-model-XXXXXX";
+    const int fd = ::mkstemp(name);
+    if (fd < 0) throw CannotCreateError(std::string("cannot create a temporary file: ") + std::strerror(errno));
+    path_ = name;
+    io::InputFile in("-");
+    std::vector<char> buf(1 << 16);
+    for (std::size_t n; (n = in.read(buf.data(), buf.size())) > 0;)
+      if (::write(fd, buf.data(), n) != static_cast<ssize_t>(n)) {
+        ::close(fd);
+        throw IoError(std::string("cannot write a temporary file: ") + std::strerror(errno));
+      }
+    ::close(fd);
+  }
+  ~StdinCopy() { ::unlink(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
 Model read_model(const std::string& path) {
+  if (path == "-") {
+    StdinCopy copy;
+    return read_model(copy.path());
+  }
   std::string head;
   {
     io::InputFile probe(path);
@@ -170,7 +208,9 @@ Model read_model(const std::string& path) {
       try {
         codec.decode(kj::StringPtr(all.c_str()), frame);
       } catch (const kj::Exception& e) {
-        throw DataError(where + " is not a valid JSON model: " + e.getDescription().cStr());
+        // kj's own words are terse ("expected !exhausted()"); say where.
+        throw DataError(where + " is not a valid JSON model (" + e.getDescription().cStr() +
+                        "): check its brackets, commas and quotes");
       }
       if (!frame.isModel()) throw DataError(where + " is JSON but holds no \"model\"");
       return from_wire(frame.getModel().asReader(), where);

@@ -11,6 +11,8 @@
 #pragma once
 
 #include <array>
+#include <new>
+#include <type_traits>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -139,12 +141,30 @@ class Model {
 inline constexpr int kMaxComponentParameters = 16;
 inline constexpr std::size_t kMaxCachedShapes = 8;
 
+namespace detail {
+// Storage for up to N values of T, constructed only when assigned: a Jet
+// zeroes its derivatives when default-constructed, and the model's inner
+// loop would otherwise spend most of its time zeroing slots it never reads.
+template <class T, std::size_t N>
+struct Slots {
+  union {
+    T v[N];
+  };
+  Slots() {}
+  ~Slots() {}
+  void set(std::size_t i, const T& value) { new (&v[i]) T(value); }
+  T* data() { return v; }
+  const T& operator[](std::size_t i) const { return v[i]; }
+};
+}  // namespace detail
+
 template <class T>
 void Model::evaluate(const T* x, const Geometry& g, T* out) const {
-  std::array<T, kMaxComponentParameters> p;
+  static_assert(std::is_trivially_destructible_v<T>);
+  detail::Slots<T, kMaxComponentParameters> p;
   // Shapes of the components scaled by their first parameter, evaluated on
   // the first channel and reused by the others.
-  std::array<T, kMaxCachedShapes> shape;
+  detail::Slots<T, kMaxCachedShapes> shape;
   std::size_t flat = 0;
   for (int c = 0; c < channels_; ++c) {
     T sum(0.0);
@@ -162,17 +182,17 @@ void Model::evaluate(const T* x, const Geometry& g, T* out) const {
         const T scale = src[0].slot >= 0 ? x[src[0].slot] : T(src[0].constant);
         if (flat < kMaxCachedShapes && scaled_shape_[flat]) {
           if (c == 0) {
-            p[0] = T(1.0);
+            p.set(0, T(1.0));
             for (std::size_t k = 1; k < n; ++k)
-              p[k] = src[k].slot >= 0 ? x[src[k].slot] : T(src[k].constant);
-            shape[flat] = factors[f].component->evaluate(p.data(), g);
+              p.set(k, src[k].slot >= 0 ? x[src[k].slot] : T(src[k].constant));
+            shape.set(flat, factors[f].component->evaluate(p.data(), g));
           }
           product *= scale * shape[flat];
           continue;
         }
-        p[0] = scale;
+        p.set(0, scale);
         for (std::size_t k = 1; k < n; ++k)
-          p[k] = src[k].slot >= 0 ? x[src[k].slot] : T(src[k].constant);
+          p.set(k, src[k].slot >= 0 ? x[src[k].slot] : T(src[k].constant));
         product *= factors[f].component->evaluate(p.data(), g);
       }
       sum += product;
