@@ -45,6 +45,7 @@ _alta() {
       opts+=" --fix --shared --per-channel --require-convergence"
       ;;
     alta-eval) opts="$common" ;;
+    alta-compare) opts="$common --json --tolerance --metric" ;;
     *) return 0 ;;
   esac
 
@@ -64,7 +65,12 @@ _alta() {
       return 0
       ;;
     --metric)
-      mapfile -t COMPREPLY < <(compgen -W "l2 relative log cosine" -- "${cur,,}")
+      local metrics="l2 relative log cosine"
+      [[ ${1##*/} == alta-compare ]] && metrics="l2 linf rms relative log cosine"
+      mapfile -t COMPREPLY < <(compgen -W "$metrics" -- "${cur,,}")
+      return 0
+      ;;
+    --tolerance)
       return 0
       ;;
     --fitter)
@@ -85,4 +91,4 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-text alta-write-text \
-  alta-reparam alta-clip alta-info alta-fit alta-eval
+  alta-reparam alta-clip alta-info alta-fit alta-eval alta-compare
