@@ -1,5 +1,7 @@
 // alta-fit: fit an analytic model to a stream of BRDF samples.
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <numbers>
 #include <tuple>
 
@@ -17,14 +19,28 @@ struct Options {
   double max_theta_degrees = -1;
   std::vector<std::string> fix, shared, per_channel;
   bool require_convergence = false;
+  std::string init;
   alta::fit::FitOptions fit;
 };
 
 void add_options(CLI::App& app, Options& o) {
-  app.add_option("-m,--model", o.model, "Model to fit, e.g. 'lambert + beckmann' (alta-models(7))")
-      ->required()
+  app.add_option("-m,--model", o.model,
+                 "Model to fit, e.g. 'lambert + beckmann' (alta-models(7)); by default the "
+                 "--init model's")
       ->type_name("EXPR");
-  app.add_option("--fitter", o.fit.fitter, "Fitter: ceres")->type_name("NAME");
+  std::string fitters;
+  for (const auto& f : alta::fit::fitter_names()) fitters += (fitters.empty() ? "" : ", ") + f;
+  app.add_option("--fitter", o.fit.fitter, "Fitter: " + fitters + " (default ceres)")
+      ->type_name("NAME");
+  app.add_option("--algorithm", o.fit.algorithm,
+                 "The fitter's algorithm, for fitters with several (nlopt: LD_LBFGS, ...)")
+      ->type_name("NAME");
+  app.add_option("--multistart", o.fit.multistart,
+                 "Fit from N starting points (the model's, then random ones within the bounds) "
+                 "and keep the best")
+      ->type_name("N");
+  app.add_option("--init", o.init, "Start from the parameters of this model file")
+      ->type_name("FILE");
   app.add_option("--metric", o.metric, "Metric: l2, relative, log, cosine")->type_name("NAME");
   app.add_option("--max-theta", o.max_theta_degrees,
                  "Leave out samples with theta_i or theta_o above DEG degrees "
@@ -47,6 +63,38 @@ void add_options(CLI::App& app, Options& o) {
                "Exit with status 1 when the fit does not converge");
 }
 
+// Copies the values of the parameters model shares (by label.name) with
+// init, reshaped to model's sharing.
+void start_from(alta::model::Model& model, const alta::model::Model& init,
+                const alta::cli::Tool& tool) {
+  const auto known = init.parameter_names();
+  int copied = 0;
+  for (const auto& name : model.parameter_names()) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) continue;
+    const auto& from = init.parameter(name).values;
+    auto& to = model.parameter(name).values;
+    if (from.size() == to.size()) {
+      to = from;
+    } else if (from.size() == 1) {
+      to.assign(to.size(), from[0]);
+    } else if (to.size() == 1) {
+      double mean = 0;
+      for (double v : from) mean += v;
+      to[0] = mean / static_cast<double>(from.size());
+    } else {
+      throw alta::DataError("parameter " + name + " has " + std::to_string(from.size()) +
+                            " channels in the --init model but the data has " +
+                            std::to_string(to.size()));
+    }
+    ++copied;
+  }
+  if (copied == 0)
+    throw alta::UsageError("the --init model (" + init.expression() +
+                           ") shares no parameter with --model " + model.expression());
+  model.relayout();
+  tool.verbose("started from " + std::to_string(copied) + " parameters of the --init model");
+}
+
 void run(alta::cli::Tool& tool, Options& o) {
   o.fit.metric = alta::fit::parse_metric(o.metric);
   if (tool.app().count("--max-theta")) {
@@ -56,6 +104,11 @@ void run(alta::cli::Tool& tool, Options& o) {
     o.fit.max_theta = o.max_theta_degrees * std::numbers::pi / 180;
   }
   o.fit.validate();
+  if (o.model.empty() && o.init.empty())
+    throw alta::UsageError("--model EXPR is required (or --init MODEL to refit a model)");
+  std::optional<alta::model::Model> init;
+  if (!o.init.empty()) init = alta::model::read_model(o.init);
+  if (o.model.empty()) o.model = init->expression();
   // Say what is wrong with the model before reading any data.
   alta::model::Model::parse(o.model, 1);
   alta::fit::FitData data;
@@ -65,6 +118,7 @@ void run(alta::cli::Tool& tool, Options& o) {
   if (alta::stream::Header next; tool.input_stream().next_dataset(next))
     tool.warn("the stream holds more than one dataset; only the first is fitted");
   auto model = alta::model::Model::parse(o.model, header.dim_out);
+  if (init) start_from(model, *init, tool);
   for (const auto& n : o.shared) model.set_shared(n, true);
   for (const auto& n : o.per_channel) model.set_shared(n, false);
   for (const auto& n : o.fix) model.parameter(n).fixed = true;

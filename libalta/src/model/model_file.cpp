@@ -18,6 +18,7 @@
 #include "alta/error.h"
 #include "alta/stream/reader.h"
 #include "io/input_file.h"
+#include "model/alta_function.h"
 #include "stream/model_frame.h"
 #include "stream/sniff.h"
 #include "stream/wire.h"
@@ -215,6 +216,7 @@ Model read_model(const std::string& path) {
       if (!frame.isModel()) throw DataError(where + " is JSON but holds no \"model\"");
       return from_wire(frame.getModel().asReader(), where);
     }
+    if (guess == stream::ContentGuess::kAltaFunction) return read_alta_function(path);
     if (guess != stream::ContentGuess::kAltaStream)
       throw DataError(probe.name() + " is not a model file: " +
                       stream::describe_guess(guess));

@@ -43,6 +43,7 @@ ContentGuess guess_content(std::string_view b) {
     return ContentGuess::kAltaStream;
   std::string_view head = b.substr(0, 4096);
   if (head.find("#ALTA FUNC") != std::string_view::npos ||
+      head.find("#ALTA_FUNC") != std::string_view::npos ||
       head.find("#FUNC ") != std::string_view::npos)
     return ContentGuess::kAltaFunction;
   if (head.find("#FORMAT binary") != std::string_view::npos) return ContentGuess::kAltaBinary;

@@ -25,6 +25,13 @@ enum class Metric {
 
 struct FitOptions {
   std::string fitter = "ceres";
+  // The fitter's own algorithm, for fitters that offer several (nlopt:
+  // NLopt's algorithm names, e.g. LD_LBFGS, GN_DIRECT_L); empty: its default.
+  std::string algorithm;
+  // Fits from this many starting points (the model's, then random ones
+  // within the parameters' bounds) and keeps the best.
+  int multistart = 1;
+  unsigned seed = 1;
   Metric metric = Metric::kL2;
   // Samples with theta_i or theta_o above this (radians) are left out; by
   // default none for l2, relative and log, and 80 degrees for cosine.
