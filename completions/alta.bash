@@ -42,10 +42,11 @@ _alta() {
     alta-info) opts="$common" ;;
     alta-fit)
       opts="$common -m --model --fitter --metric --max-theta --max-iterations --threads"
-      opts+=" --fix --shared --per-channel --require-convergence"
+      opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
       ;;
     alta-eval) opts="$common" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;
+    alta-dump) opts="$common --text" ;;
     *) return 0 ;;
   esac
 
@@ -70,7 +71,11 @@ _alta() {
       mapfile -t COMPREPLY < <(compgen -W "$metrics" -- "${cur,,}")
       return 0
       ;;
-    --tolerance)
+    --tolerance | --algorithm | --multistart)
+      return 0
+      ;;
+    --init)
+      _alta_files
       return 0
       ;;
     --fitter)
@@ -91,4 +96,4 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-text alta-write-text \
-  alta-reparam alta-clip alta-info alta-fit alta-eval alta-compare
+  alta-reparam alta-clip alta-info alta-fit alta-eval alta-compare alta-dump

@@ -1,6 +1,8 @@
 #include "alta/stream/reader.h"
 
 #include <capnp/any.h>
+#include <capnp/compat/json.h>
+#include <capnp/pretty-print.h>
 #include <capnp/serialize.h>
 #include <fcntl.h>
 #include <kj/exception.h>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "alta/error.h"
+#include "alta/stream/dump.h"
 #include "stream/model_frame.h"
 #include "stream/sniff.h"
 #include "stream/wire.h"
@@ -212,6 +215,8 @@ class StreamReader::Impl {
   std::vector<double> scratch_[4];
   std::function<void(const std::string&)> warning_;
   std::function<void(const ModelFrame&)> model_handler_;
+  // Sees every frame as it is read (alta-dump).
+  std::function<void(alta::wire::Frame::Reader)> frame_observer_;
 };
 
 StreamReader::Impl::Impl(const std::string& path) {
@@ -257,6 +262,7 @@ bool StreamReader::Impl::next_frame() {
       message_.emplace(words, options);
       auto frame = message_->getRoot<alta::wire::Frame>();
       kind_ = frame.which();
+      if (frame_observer_) frame_observer_(frame);
       if (first_frame_) {
         // A stream opens with a dataset header, or with a model (a model
         // file is a stream of one model frame).
@@ -409,6 +415,24 @@ bool read_dataset(StreamReader& reader, Header& header, SampleBlock& samples) {
   SampleView v;
   while (reader.next_chunk(v)) samples.append(v);
   return true;
+}
+
+void dump_stream(const std::string& path, DumpFormat format,
+                 const std::function<void(const std::string&)>& out) {
+  StreamReader reader(path);
+  capnp::JsonCodec codec;
+  reader.impl_->frame_observer_ = [&](alta::wire::Frame::Reader frame) {
+    if (format == DumpFormat::kJson) {
+      out(std::string(codec.encode(frame).cStr()) + "\n");
+    } else {
+      out(std::string(kj::str(frame).cStr()) + "\n");
+    }
+  };
+  Header h;
+  SampleView v;
+  while (reader.next_dataset(h))
+    while (reader.next_chunk(v)) {
+    }
 }
 
 }  // namespace alta::stream

@@ -21,6 +21,7 @@
 #include <memory>
 #include <string>
 
+#include "alta/stream/dump.h"
 #include "alta/stream/header.h"
 #include "alta/stream/samples.h"
 
@@ -65,6 +66,8 @@ class StreamReader {
   class Impl;
 
  private:
+  friend void dump_stream(const std::string&, DumpFormat,
+                          const std::function<void(const std::string&)>&);
   std::unique_ptr<Impl> impl_;
 };
 
