@@ -44,7 +44,7 @@ _alta() {
       opts="$common -m --model --fitter --metric --max-theta --max-iterations --threads"
       opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
       ;;
-    alta-eval) opts="$common" ;;
+    alta-eval) opts="$common --grid --resolution --min --max" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;
     alta-dump) opts="$common --text" ;;
     *) return 0 ;;
@@ -61,7 +61,13 @@ _alta() {
       mapfile -t COMPREPLY < <(compgen -W "$names" -- "${cur^^}")
       return 0
       ;;
-    --min | --max | --ymin | --ymax)
+    --grid)
+      local names
+      names=$(alta-reparam --list 2>/dev/null | cut -f1 | grep -vx UNKNOWN_INPUT)
+      mapfile -t COMPREPLY < <(compgen -W "merl $names" -- "$cur")
+      return 0
+      ;;
+    --resolution | --min | --max | --ymin | --ymax)
       # Comma-separated numbers: nothing to complete.
       return 0
       ;;

@@ -5,11 +5,13 @@
 #include "alta/error.h"
 #include "alta/model/model_file.h"
 #include "alta/param/parametrization.h"
+#include "alta/stream/grid.h"
 
 namespace {
 
 struct Options {
   std::string model_path;
+  std::string grid, resolution, min, max;
 };
 
 // Replaces each dataset's values by the model's, at the same positions.
@@ -62,10 +64,46 @@ int main(int argc, char** argv) {
       .add_option("model", options.model_path, "Model file (alta-fit's output, or JSON)")
       ->required()
       ->type_name("FILE");
+  tool.app()
+      .add_option("--grid", options.grid,
+                  "Evaluate on a grid instead of a stream: 'merl' (MERL's bins above the "
+                  "horizon, for alta-write-merl) or a parametrization name")
+      ->type_name("NAME");
+  tool.app()
+      .add_option("--resolution", options.resolution, "Grid points per coordinate, e.g. 90,90")
+      ->type_name("N,...");
+  tool.app().add_option("--min", options.min, "Grid's first point")->type_name("X,...");
+  tool.app().add_option("--max", options.max, "Grid's last point")->type_name("X,...");
   return tool.run(argc, argv, [&] {
     const auto model = alta::model::read_model(options.model_path);
     Evaluator eval(model, tool.output());
-    if (alta::stream::copy_datasets(tool.input_stream(), eval) == 0)
-      throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+    if (options.grid.empty()) {
+      if (!options.resolution.empty() || !options.min.empty() || !options.max.empty())
+        throw alta::UsageError("--resolution, --min and --max describe a --grid");
+      if (alta::stream::copy_datasets(tool.input_stream(), eval) == 0)
+        throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+      return;
+    }
+    if (tool.input_path() != "-")
+      throw alta::UsageError("--grid evaluates on a grid: give no input stream");
+    alta::stream::GridSpec grid;
+    if (options.grid == "merl" || options.grid == "MERL") {
+      grid.merl = true;
+    } else {
+      auto p = alta::param::parse_parametrization(options.grid);
+      if (!p)
+        throw alta::UsageError("unknown --grid " + alta::in_quotes(options.grid) +
+                               "; give 'merl' or a parametrization ('alta-reparam --list')");
+      grid.parametrization = *p;
+      for (double r : alta::cli::parse_number_list("--resolution", options.resolution))
+        grid.resolution.push_back(static_cast<int>(r));
+      grid.min = alta::cli::parse_number_list("--min", options.min);
+      grid.max = alta::cli::parse_number_list("--max", options.max);
+    }
+    alta::stream::Header base;
+    base.dim_out = model.channels();
+    base.history = model.origin().history;
+    base.metadata = model.origin().metadata;
+    alta::stream::write_grid(grid, base, eval);
   });
 }
