@@ -1,20 +1,22 @@
 // Every component alta knows, by name. Components are header-only templates
-// in components/; adding one means including it here and listing it below.
+// in components/, each family instantiated in its own components/<family>.cpp;
+// adding a family means adding its function to registered.h and below.
 #include <algorithm>
 
 #include "alta/model/component.h"
-#include "model/components/beckmann.h"
-#include "model/components/lambert.h"
+#include "model/components/registered.h"
 #include "util/text.h"
 
 namespace alta::model {
 namespace {
 
 const std::vector<const Component*>& registry() {
-  static const Lambert lambert;
-  static const Beckmann beckmann;
   static const std::vector<const Component*> all = [] {
-    std::vector<const Component*> v{&lambert, &beckmann};
+    std::vector<const Component*> v;
+    for (auto family : {&registered::lambert_components, &registered::beckmann_components, &registered::blinn_components, &registered::lafortune_components, &registered::ward_components, &registered::ggx_components, &registered::cook_torrance_components, &registered::abc_components, &registered::sgd_components, &registered::ashikhmin_shirley_components, &registered::disney_components, &registered::retro_components, &registered::fresnel_components, &registered::shadowing_components}) {
+      auto members = family();
+      v.insert(v.end(), members.begin(), members.end());
+    }
     std::sort(v.begin(), v.end(),
               [](const Component* a, const Component* b) { return a->info().name < b->info().name; });
     return v;

@@ -13,7 +13,8 @@ struct Lambert : ComponentOf<Lambert> {
         "lambert",
         ComponentKind::kLobe,
         {{"kd", 0.5, 0.0, std::numeric_limits<double>::infinity(), true, "diffuse albedo"}},
-        "kd / pi"};
+        "kd / pi",
+        /*scaled_by_first=*/true};
     return info;
   }
   template <class T>
