@@ -1,13 +1,60 @@
 #include "alta/fit/fitter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "alta/error.h"
 #include "fit/ceres_fitter.h"
+#include "fit/eigen_fitter.h"
+#include "fit/ipopt_fitter.h"
+#include "fit/nlopt_fitter.h"
 #include "util/text.h"
 
 namespace alta::fit {
+namespace {
+
+using FitterFunction = model::FitSummary (*)(model::Model&, const FitData&, const FitOptions&);
+
+struct FitterEntry {
+  const char* name;
+  FitterFunction fit;
+  bool has_algorithms;  // takes FitOptions::algorithm
+};
+
+const std::vector<FitterEntry>& fitters() {
+  static const std::vector<FitterEntry> all{{"ceres", fit_with_ceres, false},
+                                            {"eigen", fit_with_eigen, false},
+                                            {"ipopt", fit_with_ipopt, false},
+                                            {"nlopt", fit_with_nlopt, true}};
+  return all;
+}
+
+const FitterEntry* find_fitter(const std::string& name) {
+  for (const auto& f : fitters())
+    if (util::iequals(f.name, name)) return &f;
+  return nullptr;
+}
+
+// A random start for --multistart: uniform within a parameter's bounds when
+// both are finite; otherwise uniform within [x0 - h, x0 + h], h = max(|x0|, 1)
+// around the model's start x0, cut by the bound there is (kd = 0.5 with
+// lower bound 0 draws from [0, 1.5]).
+void random_start(const std::vector<double>& x0, const std::vector<double>& lower,
+                  const std::vector<double>& upper, std::mt19937& rng, double* x) {
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    double lo = lower[i], hi = upper[i];
+    if (!std::isfinite(lo) || !std::isfinite(hi)) {
+      const double h = std::max(std::abs(x0[i]), 1.0);
+      lo = std::max(lo, x0[i] - h);
+      hi = std::min(hi, x0[i] + h);
+    }
+    x[i] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(rng) : lo;
+  }
+}
+
+}  // namespace
 
 std::string name(Metric m) {
   switch (m) {
@@ -25,7 +72,11 @@ Metric parse_metric(const std::string& s) {
   throw UsageError("unknown metric " + in_quotes(s) + "; known: l2, relative, log, cosine");
 }
 
-std::vector<std::string> fitter_names() { return {"ceres"}; }
+std::vector<std::string> fitter_names() {
+  std::vector<std::string> names;
+  for (const auto& f : fitters()) names.emplace_back(f.name);
+  return names;
+}
 
 void FitOptions::validate() const {
   bool known = false;
@@ -35,6 +86,12 @@ void FitOptions::validate() const {
     for (const auto& f : fitter_names()) all += (all.empty() ? "" : ", ") + f;
     throw UsageError("unknown fitter " + in_quotes(fitter) + "; known: " + all);
   }
+  if (const FitterEntry* f = find_fitter(fitter); f->has_algorithms)
+    check_nlopt_algorithm(algorithm);
+  else if (!algorithm.empty())
+    throw UsageError("the " + std::string(f->name) + " fitter has no --algorithm " +
+                     in_quotes(algorithm) + "; --algorithm is for --fitter nlopt");
+  if (multistart < 1) throw UsageError("--multistart must be at least 1");
   if (max_iterations < 1) throw UsageError("--max-iterations must be at least 1");
   if (threads < 1) throw UsageError("--threads must be at least 1");
   if (max_theta > std::numbers::pi / 2 + 1e-12)
@@ -52,9 +109,44 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
     throw DataError("the model has " + std::to_string(model.channels()) +
                     " channels but the data has " + std::to_string(data.channels()));
   if (model.free_count() == 0) throw UsageError("every parameter is fixed: nothing to fit");
-  model::FitSummary s = fit_with_ceres(model, data, options);
-  model.fit_summary() = s;
-  return s;
+  const FitterEntry& fitter = *find_fitter(options.fitter);
+  const int p = model.free_count();
+  std::vector<double> x0(static_cast<std::size_t>(p)), lower(x0.size()), upper(x0.size());
+  model.get_free(x0.data());
+  model.free_bounds(lower.data(), upper.data());
+
+  model::FitSummary best = fitter.fit(model, data, options);
+  if (options.multistart > 1) {
+    // The model's start first, then random ones; the lowest final cost
+    // wins, and the summary counts the work of every start.
+    std::vector<double> best_x(x0.size()), x(x0.size());
+    model.get_free(best_x.data());
+    const double initial_cost = best.initial_cost;
+    int iterations = best.iterations, best_start = 0;
+    double seconds = best.seconds;
+    std::mt19937 rng(options.seed);
+    for (int k = 1; k < options.multistart; ++k) {
+      random_start(x0, lower, upper, rng, x.data());
+      model.set_free(x.data());
+      const model::FitSummary s = fitter.fit(model, data, options);
+      iterations += s.iterations;
+      seconds += s.seconds;
+      if (s.final_cost < best.final_cost || std::isnan(best.final_cost)) {
+        best = s;
+        best_start = k;
+        model.get_free(best_x.data());
+      }
+    }
+    model.set_free(best_x.data());
+    best.termination += "; best of " + std::to_string(options.multistart) + " starts: " +
+                        (best_start == 0 ? std::string("the model's own")
+                                         : "random start " + std::to_string(best_start));
+    best.initial_cost = initial_cost;
+    best.iterations = iterations;
+    best.seconds = seconds;
+  }
+  model.fit_summary() = best;
+  return best;
 }
 
 }  // namespace alta::fit

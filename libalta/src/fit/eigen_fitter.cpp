@@ -1,0 +1,224 @@
+// Eigen's LevenbergMarquardt stores the full m x n Jacobian. It is not
+// given the samples' residuals (millions of rows) but the compressed
+// residual of fit/problem.h: the Gram matrix [J r]^T [J r] of all samples,
+// summed block by block over options.threads threads, and its square root R
+// ((P + 1) x (P + 1)): column P is the residual, columns 0..P-1 the
+// Jacobian. They have the same cost, J^T J and J^T r as the samples',
+// which is all Levenberg-Marquardt uses, so the iterations are those on the
+// full problem, with P + 1 rows. (ceres gets one such residual per block
+// because it evaluates blocks itself; here one for the whole set suffices.)
+//
+// R depends on x through an eigen-decomposition, so a residual is only
+// meaningful together with the Jacobian computed at the same x: MINPACK
+// takes the residual of an accepted trial step and the Jacobian computed
+// next at that point. The functor therefore computes both at every point
+// it is asked for and hands out the cached Jacobian when asked at the
+// point it last evaluated.
+//
+// Bounds: MINPACK has none. Each bounded parameter x is a function of an
+// unbounded one t, as in MINUIT:
+//   a <= x <= b:  x = a + (b - a) (1 + sin t) / 2
+//   a <= x:       x = a - 1 + sqrt(1 + t^2)
+//   x <= b:       x = b + 1 - sqrt(1 + t^2)
+// so every t maps into the bounds and an optimum outside a bound is
+// approached on the bound (where dx/dt = 0). The Jacobian is scaled by
+// dx/dt. A start exactly on a bound, where dx/dt = 0 and the parameter
+// could never leave it, is moved just inside.
+#include "fit/eigen_fitter.h"
+
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <unsupported/Eigen/NonLinearOptimization>
+
+#include "alta/error.h"
+#include "fit/problem.h"
+
+namespace alta::fit {
+namespace {
+
+class BoundsMap {
+ public:
+  BoundsMap(const std::vector<double>& lower, const std::vector<double>& upper)
+      : lower_(lower), upper_(upper) {}
+
+  double x(std::size_t i, double t) const {
+    const double a = lower_[i], b = upper_[i];
+    double v = t;
+    if (finite(a) && finite(b))
+      v = a + (b - a) * (1 + std::sin(t)) / 2;
+    else if (finite(a))
+      v = a - 1 + std::sqrt(1 + t * t);
+    else if (finite(b))
+      v = b + 1 - std::sqrt(1 + t * t);
+    return std::clamp(v, a, b);
+  }
+  double dx_dt(std::size_t i, double t) const {
+    const double a = lower_[i], b = upper_[i];
+    if (finite(a) && finite(b)) return (b - a) * std::cos(t) / 2;
+    if (finite(a)) return t / std::sqrt(1 + t * t);
+    if (finite(b)) return -t / std::sqrt(1 + t * t);
+    return 1;
+  }
+  double t(std::size_t i, double x) const {
+    const double a = lower_[i], b = upper_[i];
+    if (finite(a) && finite(b)) {
+      const double u = std::clamp(2 * (x - a) / (b - a) - 1, -1 + 1e-6, 1 - 1e-6);
+      return std::asin(u);
+    }
+    constexpr double kInside = 1e-3;  // x = a + 5e-7
+    if (finite(a))
+      return std::max(kInside, std::sqrt(std::max(0.0, (x - a + 1) * (x - a + 1) - 1)));
+    if (finite(b))
+      return std::max(kInside, std::sqrt(std::max(0.0, (b - x + 1) * (b - x + 1) - 1)));
+    return x;
+  }
+
+ private:
+  static bool finite(double v) { return std::isfinite(v); }
+  const std::vector<double>& lower_;
+  const std::vector<double>& upper_;
+};
+
+class CompressedResidual {
+ public:
+  CompressedResidual(const Problem& problem, const BoundsMap& map, int threads)
+      : problem_(problem), map_(map), threads_(threads), p_(problem.parameters()) {}
+
+  int values() const { return p_ + 1; }
+  int operator()(const Eigen::VectorXd& t, Eigen::VectorXd& fvec) {
+    evaluate(t);
+    fvec = r_.col(p_);
+    return 0;
+  }
+  int df(const Eigen::VectorXd& t, Eigen::MatrixXd& fjac) {
+    if (!(evaluated_ && t == t_)) evaluate(t);
+    fjac = r_.leftCols(p_);
+    return 0;
+  }
+  int evaluations() const { return evaluations_; }
+
+ private:
+  void evaluate(const Eigen::VectorXd& t) {
+    ++evaluations_;
+    t_ = t;
+    evaluated_ = true;
+    std::vector<double> x(static_cast<std::size_t>(p_));
+    Eigen::VectorXd d(p_ + 1);
+    for (int i = 0; i < p_; ++i) {
+      x[static_cast<std::size_t>(i)] = map_.x(static_cast<std::size_t>(i), t[i]);
+      d[i] = map_.dx_dt(static_cast<std::size_t>(i), t[i]);
+    }
+    d[p_] = 1;
+    Eigen::MatrixXd gram;
+    if (!problem_.total_gram(x.data(), threads_, gram)) {
+      // Not finite: a residual larger than any other, so that MINPACK
+      // rejects the step and shrinks its trust region.
+      r_ = Eigen::MatrixXd::Zero(p_ + 1, p_ + 1);
+      r_(0, p_) = 1e150;
+      return;
+    }
+    // The Gram matrix of [J dx/dt, r].
+    gram = d.asDiagonal() * gram * d.asDiagonal();
+    compressed_residual(gram, r_);
+  }
+
+  const Problem& problem_;
+  const BoundsMap& map_;
+  int threads_, p_;
+  int evaluations_ = 0;
+  bool evaluated_ = false;
+  Eigen::VectorXd t_;
+  Eigen::MatrixXd r_;
+};
+
+std::string describe(Eigen::LevenbergMarquardtSpace::Status status) {
+  using namespace Eigen::LevenbergMarquardtSpace;
+  switch (status) {
+    case RelativeReductionTooSmall:
+      return "relative reduction of the cost below 1e-12 (ftol)";
+    case RelativeErrorTooSmall:
+      return "relative step below 1e-10 (xtol)";
+    case RelativeErrorAndReductionTooSmall:
+      return "relative reduction of the cost below 1e-12 (ftol) and relative step below 1e-10 "
+             "(xtol)";
+    case CosinusTooSmall:
+      return "the residual is orthogonal to the Jacobian (gtol)";
+    case TooManyFunctionEvaluation:
+      return "too many evaluations";
+    case FtolTooSmall:
+      return "no further reduction of the cost is possible (machine precision)";
+    case XtolTooSmall:
+      return "no further change of the parameters is possible (machine precision)";
+    case GtolTooSmall:
+      return "the residual is orthogonal to the Jacobian (machine precision)";
+    case Running:
+      return "reached --max-iterations";
+    case ImproperInputParameters:
+      return "improper input parameters";
+    case UserAsked:
+      return "stopped";
+    case NotStarted:
+      return "not started";
+  }
+  return "status " + std::to_string(static_cast<int>(status));
+}
+
+}  // namespace
+
+model::FitSummary fit_with_eigen(model::Model& model, const FitData& data,
+                                 const FitOptions& options) {
+  using namespace Eigen::LevenbergMarquardtSpace;
+  const auto start = std::chrono::steady_clock::now();
+  const Problem problem(model, data, options);
+  const int p = problem.parameters();
+  const BoundsMap map(problem.lower(), problem.upper());
+  const std::vector<double> x0 = problem.start();
+  Eigen::VectorXd t(p);
+  for (int i = 0; i < p; ++i)
+    t[i] = map.t(static_cast<std::size_t>(i), x0[static_cast<std::size_t>(i)]);
+
+  model::FitSummary s;
+  s.fitter = "eigen";
+  s.metric = name(options.metric);
+  s.samples = problem.samples();
+  if (!problem.cost(x0.data(), options.threads, &s.initial_cost)) s.initial_cost = HUGE_VAL;
+
+  CompressedResidual functor(problem, map, options.threads);
+  Eigen::LevenbergMarquardt<CompressedResidual> lm(functor);
+  lm.parameters.ftol = 1e-12;
+  lm.parameters.xtol = 1e-10;
+  lm.parameters.gtol = 0;
+  // Iterations are counted here; this only bounds the trial steps of one.
+  lm.parameters.maxfev = 100 * static_cast<Eigen::Index>(options.max_iterations) + 100;
+  Status status = lm.minimizeInit(t);
+  if (status == ImproperInputParameters)
+    throw Error(ExitCode::kInternal, "eigen's Levenberg-Marquardt refused the problem");
+  int iterations = 0;
+  while ((status == NotStarted || status == Running) && iterations < options.max_iterations) {
+    status = lm.minimizeOneStep(t);
+    ++iterations;
+  }
+  if (status == NotStarted) status = Running;
+
+  std::vector<double> x(static_cast<std::size_t>(p));
+  for (int i = 0; i < p; ++i)
+    x[static_cast<std::size_t>(i)] = map.x(static_cast<std::size_t>(i), t[i]);
+  model.set_free(x.data());
+  if (!problem.cost(x.data(), options.threads, &s.final_cost)) s.final_cost = HUGE_VAL;
+  // Statuses 6-8 are MINPACK's "tolerance too small": the fit is at
+  // machine precision, which is convergence for a fit.
+  s.converged = status == RelativeReductionTooSmall || status == RelativeErrorTooSmall ||
+                status == RelativeErrorAndReductionTooSmall || status == CosinusTooSmall ||
+                status == FtolTooSmall || status == XtolTooSmall || status == GtolTooSmall;
+  s.iterations = iterations;
+  s.termination = "Eigen Levenberg-Marquardt: " + describe(status) + " after " +
+                  std::to_string(iterations) + " iterations, " +
+                  std::to_string(functor.evaluations()) +
+                  " evaluations; bounds kept by a change of variables (sin, sqrt)";
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+}  // namespace alta::fit

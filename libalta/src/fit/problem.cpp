@@ -1,0 +1,190 @@
+#include "fit/problem.h"
+
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include "alta/error.h"
+#include "fit/residual.h"
+
+namespace alta::fit {
+
+Problem::Problem(const model::Model& model, const FitData& data, const FitOptions& options)
+    : model_(&model), data_(&data), metric_(options.metric), p_(model.free_count()) {
+  SampleFilter filter{std::cos(options.effective_max_theta())};
+  if (options.effective_max_theta() >= std::numbers::pi / 2) filter.min_cos = -2;
+  for (std::size_t s = 0; s < data.count(); ++s)
+    if (filter.keep(data.direction(s))) samples_.push_back(s);
+  if (samples_.empty())
+    throw DataError(data.count() == 0 ? std::string("the data holds no sample to fit")
+                                      : "no sample is within --max-theta of the normal");
+  lower_.resize(static_cast<std::size_t>(p_));
+  upper_.resize(lower_.size());
+  model.free_bounds(lower_.data(), upper_.data());
+  names_ = model.free_names();
+}
+
+std::vector<double> Problem::start() const {
+  std::vector<double> x(static_cast<std::size_t>(p_));
+  model_->get_free(x.data());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lower_[i], upper_[i]);
+  return x;
+}
+
+bool Problem::sum_of_squares(const double* x, std::size_t begin, std::size_t end,
+                             double* ss) const {
+  const int channels = data_->channels();
+  std::vector<double> f(static_cast<std::size_t>(channels));
+  double* out = f.data();
+  double sum = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::size_t s = samples_[i];
+    const auto g = model::Geometry::from_cartesian(data_->direction(s));
+    model_->evaluate<double>(x, g, out);
+    const double* y = data_->value(s);
+    for (int c = 0; c < channels; ++c) {
+      const double r = residual(metric_, out[c], y[c], g.cos_i);
+      sum += r * r;
+    }
+  }
+  *ss = sum;
+  return std::isfinite(sum);
+}
+
+template <class J>
+bool Problem::jacobian_columns(const double* x, std::size_t begin, std::size_t end,
+                               Eigen::MatrixXd& cols) const {
+  const int channels = data_->channels();
+  std::vector<J> xj(static_cast<std::size_t>(p_));
+  for (int i = 0; i < p_; ++i) xj[static_cast<std::size_t>(i)] = J(x[i], i);
+  std::vector<J> f(static_cast<std::size_t>(channels));
+  cols.resize(p_ + 1,
+              static_cast<Eigen::Index>((end - begin) * static_cast<std::size_t>(channels)));
+  Eigen::Index col = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::size_t s = samples_[i];
+    const auto g = model::Geometry::from_cartesian(data_->direction(s));
+    model_->evaluate<J>(xj.data(), g, f.data());
+    const double* y = data_->value(s);
+    for (int c = 0; c < channels; ++c, ++col) {
+      const J r = residual(metric_, f[static_cast<std::size_t>(c)], y[c], g.cos_i);
+      for (int k = 0; k < p_; ++k) cols(k, col) = r.v[k];
+      cols(p_, col) = r.a;
+    }
+  }
+  return cols.allFinite();
+}
+
+bool Problem::columns(const double* x, std::size_t begin, std::size_t end,
+                      Eigen::MatrixXd& cols) const {
+  // The narrowest Jet that holds every free parameter.
+  if (p_ <= 4) return jacobian_columns<model::Jet4>(x, begin, end, cols);
+  if (p_ <= 8) return jacobian_columns<model::Jet8>(x, begin, end, cols);
+  if (p_ <= 16) return jacobian_columns<model::Jet16>(x, begin, end, cols);
+  if (p_ <= 32) return jacobian_columns<model::Jet32>(x, begin, end, cols);
+  return jacobian_columns<model::Jet64>(x, begin, end, cols);
+}
+
+bool Problem::gram(const double* x, std::size_t begin, std::size_t end,
+                   Eigen::MatrixXd& gram) const {
+  Eigen::MatrixXd cols;
+  if (!columns(x, begin, end, cols)) return false;
+  // One product over the whole block: much faster than a rank-one update
+  // per residual.
+  gram = Eigen::MatrixXd::Zero(p_ + 1, p_ + 1);
+  gram.selfadjointView<Eigen::Upper>().rankUpdate(cols);
+  gram = gram.selfadjointView<Eigen::Upper>();
+  return gram.allFinite();
+}
+
+bool Problem::gradient(const double* x, std::size_t begin, std::size_t end, double* ss,
+                       double* grad) const {
+  Eigen::MatrixXd cols;
+  if (!columns(x, begin, end, cols)) return false;
+  const Eigen::VectorXd g = 2.0 * (cols.topRows(p_) * cols.row(p_).transpose());
+  for (int i = 0; i < p_; ++i) grad[i] = g[i];
+  *ss = cols.row(p_).squaredNorm();
+  return std::isfinite(*ss) && g.allFinite();
+}
+
+void Problem::for_each_block(int threads, const std::function<void(std::size_t)>& fn) const {
+  const std::size_t n = blocks();
+  const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n);
+  if (t <= 1) {
+    for (std::size_t b = 0; b < n; ++b) fn(b);
+    return;
+  }
+  // Blocks dealt round-robin: they all cost about the same.
+  std::vector<std::jthread> pool;
+  pool.reserve(t - 1);
+  for (std::size_t k = 1; k < t; ++k)
+    pool.emplace_back([&, k] {
+      for (std::size_t b = k; b < n; b += t) fn(b);
+    });
+  for (std::size_t b = 0; b < n; b += t) fn(b);
+}
+
+bool Problem::cost(const double* x, int threads, double* sum) const {
+  std::vector<double> part(blocks());
+  std::vector<char> ok(blocks());
+  for_each_block(threads, [&](std::size_t b) {
+    ok[b] = sum_of_squares(x, block_begin(b), block_end(b), &part[b]);
+  });
+  double total = 0;
+  for (std::size_t b = 0; b < part.size(); ++b) {
+    if (!ok[b]) return false;
+    total += part[b];
+  }
+  *sum = total;
+  return true;
+}
+
+bool Problem::cost_and_gradient(const double* x, int threads, double* sum, double* grad) const {
+  const std::size_t n = blocks(), p = static_cast<std::size_t>(p_);
+  std::vector<double> part(n), grads(n * p);
+  std::vector<char> ok(n);
+  for_each_block(threads, [&](std::size_t b) {
+    ok[b] = gradient(x, block_begin(b), block_end(b), &part[b], &grads[b * p]);
+  });
+  double total = 0;
+  for (std::size_t i = 0; i < p; ++i) grad[i] = 0;
+  for (std::size_t b = 0; b < n; ++b) {
+    if (!ok[b]) return false;
+    total += part[b];
+    for (std::size_t i = 0; i < p; ++i) grad[i] += grads[b * p + i];
+  }
+  *sum = total;
+  return true;
+}
+
+bool Problem::total_gram(const double* x, int threads, Eigen::MatrixXd& total) const {
+  std::vector<Eigen::MatrixXd> part(blocks());
+  std::vector<char> ok(blocks());
+  for_each_block(threads,
+                 [&](std::size_t b) { ok[b] = gram(x, block_begin(b), block_end(b), part[b]); });
+  total = Eigen::MatrixXd::Zero(p_ + 1, p_ + 1);
+  for (std::size_t b = 0; b < part.size(); ++b) {
+    if (!ok[b]) return false;
+    total += part[b];
+  }
+  return true;
+}
+
+std::vector<double> Problem::jacobi_scale(const double* x, int threads) const {
+  std::vector<double> d(static_cast<std::size_t>(p_), 1.0);
+  Eigen::MatrixXd g;
+  if (!total_gram(x, threads, g)) return d;
+  for (int i = 0; i < p_; ++i) {
+    const double h = std::sqrt(2 * g(i, i));
+    if (std::isfinite(h) && h > 0) d[static_cast<std::size_t>(i)] = h;
+  }
+  return d;
+}
+
+void compressed_residual(const Eigen::MatrixXd& gram, Eigen::MatrixXd& r) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
+  const Eigen::VectorXd root = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  r = root.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+}  // namespace alta::fit
