@@ -47,6 +47,8 @@ _alta() {
     alta-eval) opts="$common --grid --resolution --min --max" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;
     alta-dump) opts="$common --text" ;;
+    alta-export-cpp) opts="$common" ;;
+    alta-export-glsl) opts="$common --explorer" ;;
     *) return 0 ;;
   esac
 
@@ -102,4 +104,5 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-text alta-write-text \
-  alta-reparam alta-clip alta-info alta-fit alta-eval alta-compare alta-dump
+  alta-reparam alta-clip alta-info alta-fit alta-eval alta-compare alta-dump \
+  alta-export-cpp alta-export-glsl

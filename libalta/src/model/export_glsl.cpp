@@ -1,0 +1,326 @@
+// alta-export-glsl's shader: each component translated by hand into a GLSL
+// function of its parameters and of the geometry (the same quantities,
+// computed the same way, as Geometry::from_cartesian), and BRDF() summing
+// the terms' products per channel. Each translation follows its
+// component's header line by line; the tests compile this GLSL as C++ and
+// compare it with Model::evaluate.
+//
+// GLSL has no erf: smith-beckmann uses Numerical Recipes' erfc (fractional
+// error below 1.2e-7), the one place where the shader is an approximation.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "alta/error.h"
+#include "alta/model/export.h"
+
+namespace alta::model {
+
+namespace {
+
+struct Translation {
+  std::vector<std::string> needs;  // helpers it calls, from kHelpers
+  std::string body;                // statements; parameters named as in the header
+};
+
+// Helpers, in an order where each only calls earlier ones.
+const std::vector<std::pair<std::string, std::string>>& helpers() {
+  static const std::vector<std::pair<std::string, std::string>> h = {
+      {"schlick_weight",
+       "float alta_schlick_weight(float c) {\n"
+       "  float m = clamp(1.0 - c, 0.0, 1.0);\n"
+       "  float m2 = m * m;\n"
+       "  return m2 * m2 * m;\n"
+       "}\n"},
+      {"fresnel_dielectric",
+       "float alta_fresnel_dielectric(float eta, float c) {\n"
+       "  float g = sqrt(eta * eta + (c * c - 1.0));\n"
+       "  float gmc = g - c;\n"
+       "  float gpc = g + c;\n"
+       "  float r = (c * gpc - 1.0) / (c * gmc + 1.0);\n"
+       "  return 0.5 * (gmc * gmc) / (gpc * gpc) * (1.0 + r * r);\n"
+       "}\n"},
+      {"tan2_of_cos", "float alta_tan2_of_cos(float c) { return (1.0 - c * c) / (c * c); }\n"},
+      {"tan_of_cos",
+       "float alta_tan_of_cos(float c) {\n"
+       "  float s2 = 1.0 - c * c;\n"
+       "  return s2 > 0.0 ? sqrt(s2) / c : 0.0;\n"
+       "}\n"},
+      {"v_cavity",
+       "float alta_cavity(AltaGeometry g) {\n"
+       "  if (!(g.v_dot_h > 0.0)) return 0.0;\n"
+       "  return min(1.0, min(2.0 * g.cos_h * g.cos_o / g.v_dot_h, "
+       "2.0 * g.cos_h * g.cos_i / g.v_dot_h));\n"
+       "}\n"},
+      {"erf",
+       "float alta_erf(float x) {\n"
+       "  float z = abs(x);\n"
+       "  float t = 1.0 / (1.0 + 0.5 * z);\n"
+       "  float r = t * exp(-z * z - 1.26551223 + t * (1.00002368 + t * (0.37409196 + t * "
+       "(0.09678418 + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 + "
+       "t * (-0.82215223 + t * 0.17087277)))))))));\n"
+       "  return x >= 0.0 ? 1.0 - r : r - 1.0;\n"
+       "}\n"},
+      {"smith_beckmann_g1",
+       "float alta_smith_beckmann_g1(float alpha, float c) {\n"
+       "  if (!(c > 0.0)) return 0.0;\n"
+       "  float t = alta_tan_of_cos(c);\n"
+       "  if (!(t > 0.0)) return 1.0;\n"
+       "  float a = (1.0 / t) / alpha;\n"
+       "  return 2.0 / (1.0 + alta_erf(a) + exp(-a * a) / (a * sqrt(ALTA_PI)));\n"
+       "}\n"},
+      {"smith_ggx_g1",
+       "float alta_smith_ggx_g1(float alpha, float c) {\n"
+       "  if (!(c > 0.0)) return 0.0;\n"
+       "  float t = alta_tan_of_cos(c);\n"
+       "  return 2.0 / (1.0 + sqrt(1.0 + alpha * alpha * (t * t)));\n"
+       "}\n"},
+      {"walter_g1",
+       "float alta_walter_g1(float alpha, float c) {\n"
+       "  if (!(c > 0.0)) return 0.0;\n"
+       "  float t = alta_tan_of_cos(c);\n"
+       "  if (!(t > 0.0)) return 1.0;\n"
+       "  float a = (1.0 / t) / alpha;\n"
+       "  if (!(a < 1.6)) return 1.0;\n"
+       "  return (3.535 * a + 2.181 * a * a) / (1.0 + 2.276 * a + 2.577 * a * a);\n"
+       "}\n"},
+  };
+  return h;
+}
+
+const char* const kLobeGuard = "  if (!(g.cos_i > 0.0 && g.cos_o > 0.0 && g.cos_h > 0.0)) return 0.0;\n";
+
+const std::map<std::string, Translation>& translations() {
+  static const std::map<std::string, Translation> t = [] {
+    std::map<std::string, Translation> m;
+    m["lambert"] = {{}, "  return kd * (1.0 / ALTA_PI);\n"};
+    m["beckmann"] = {{},
+                     "  if (!(g.cos_h > 0.0)) return 0.0;\n"
+                     "  float c2 = g.cos_h * g.cos_h;\n"
+                     "  float a2 = alpha * alpha;\n"
+                     "  return ks * exp((c2 - 1.0) / (a2 * c2)) / ((4.0 * ALTA_PI * c2 * c2) * a2);\n"};
+    m["blinn"] = {{},
+                  "  if (!(g.cos_h > 0.0)) return 0.0;\n"
+                  "  return ks * pow(g.cos_h, n);\n"};
+    m["blinn-phong-normalized"] = {{},
+                                   "  if (!(g.cos_h > 0.0)) return 0.0;\n"
+                                   "  return ks * ((n + 2.0) * (0.5 / ALTA_PI)) * pow(g.cos_h, n);\n"};
+    m["ggx"] = {{},
+                std::string(kLobeGuard) +
+                    "  float c2 = g.cos_h * g.cos_h;\n"
+                    "  float a2 = alpha * alpha;\n"
+                    "  float t = c2 * (a2 - 1.0) + 1.0;\n"
+                    "  return ks * a2 / ((4.0 * ALTA_PI * g.cos_i * g.cos_o) * (t * t));\n"};
+    m["ggx-aniso"] = {{},
+                      std::string(kLobeGuard) +
+                          "  float t = (g.H.x * g.H.x) / (alpha_x * alpha_x) + (g.H.y * g.H.y) / "
+                          "(alpha_y * alpha_y) + g.cos_h * g.cos_h;\n"
+                          "  return ks / ((4.0 * ALTA_PI * g.cos_i * g.cos_o) * alpha_x * alpha_y "
+                          "* (t * t));\n"};
+    m["schlick"] = {{"schlick_weight"}, "  return f0 + (1.0 - f0) * alta_schlick_weight(g.v_dot_h);\n"};
+    m["smith-ggx"] = {{"tan_of_cos", "smith_ggx_g1"},
+                      "  return alta_smith_ggx_g1(alpha, g.cos_i) * alta_smith_ggx_g1(alpha, "
+                      "g.cos_o);\n"};
+    m["smith-beckmann"] = {{"tan_of_cos", "erf", "smith_beckmann_g1"},
+                           "  return alta_smith_beckmann_g1(alpha, g.cos_i) * "
+                           "alta_smith_beckmann_g1(alpha, g.cos_o);\n"};
+    m["walter"] = {{"tan_of_cos", "walter_g1"},
+                   "  return alta_walter_g1(alpha, g.cos_i) * alta_walter_g1(alpha, g.cos_o);\n"};
+    m["v-cavity"] = {{"v_cavity"},
+                     "  if (!(g.cos_i > 0.0 && g.cos_o > 0.0)) return 0.0;\n"
+                     "  return alta_cavity(g);\n"};
+    m["fresnel"] = {{"fresnel_dielectric"},
+                    "  return alta_fresnel_dielectric(eta, clamp(g.v_dot_h, 0.0, 1.0));\n"};
+    const std::string ward_e =
+        std::string(kLobeGuard) +
+        "  float hz2 = g.cos_h * g.cos_h;\n"
+        "  float hx2 = g.H.x * g.H.x / hz2;\n"
+        "  float hy2 = g.H.y * g.H.y / hz2;\n"
+        "  float e = hx2 / (alpha_x * alpha_x) + hy2 / (alpha_y * alpha_y);\n";
+    m["ward"] = {{},
+                 ward_e +
+                     "  float norm = 4.0 * ALTA_PI * sqrt(g.cos_i * g.cos_o);\n"
+                     "  return ks * exp(-e) / (norm * alpha_x * alpha_y);\n"};
+    m["ward-duer"] = {{},
+                      ward_e +
+                          "  float norm = 4.0 * ALTA_PI * (g.cos_i * g.cos_o);\n"
+                          "  return ks * exp(-e) / (norm * alpha_x * alpha_y);\n"};
+    m["ward-iso"] = {{"tan2_of_cos"},
+                     std::string(kLobeGuard) +
+                         "  float a2 = alpha * alpha;\n"
+                         "  float norm = 4.0 * ALTA_PI * sqrt(g.cos_i * g.cos_o);\n"
+                         "  return ks * exp(-alta_tan2_of_cos(g.cos_h) / a2) / (norm * a2);\n"};
+    m["ward-duer-iso"] = {{"tan2_of_cos"},
+                          std::string(kLobeGuard) +
+                              "  float a2 = alpha * alpha;\n"
+                              "  float norm = 4.0 * ALTA_PI * (g.cos_i * g.cos_o);\n"
+                              "  return ks * exp(-alta_tan2_of_cos(g.cos_h) / a2) / (norm * a2);\n"};
+    m["cook-torrance"] = {{"schlick_weight", "tan2_of_cos", "v_cavity"},
+                          std::string(kLobeGuard) +
+                              "  float c2 = g.cos_h * g.cos_h;\n"
+                              "  float m2 = m * m;\n"
+                              "  float f = f0 + (1.0 - f0) * alta_schlick_weight(g.v_dot_h);\n"
+                              "  float geometry = alta_cavity(g) / (ALTA_PI * ALTA_PI * c2 * c2 "
+                              "* g.cos_i * g.cos_o);\n"
+                              "  return ks * f * exp(-alta_tan2_of_cos(g.cos_h) / m2) * (geometry "
+                              "/ m2);\n"};
+    m["abc"] = {{"fresnel_dielectric", "v_cavity"},
+                std::string(kLobeGuard) +
+                    "  float d = A * pow(1.0 + B * (1.0 - g.cos_h), -C);\n"
+                    "  float geometry = alta_cavity(g) / (ALTA_PI * g.cos_i * g.cos_o);\n"
+                    "  return alta_fresnel_dielectric(ior, g.v_dot_h) * d * geometry;\n"};
+    m["lafortune"] = {{},
+                      "  float d = cxy * (g.L.x * g.V.x + g.L.y * g.V.y) + cz * (g.L.z * g.V.z);\n"
+                      "  if (!(d > 0.0)) return 0.0;\n"
+                      "  return ks * pow(d, n);\n"};
+    m["lafortune-aniso"] = {{},
+                            "  float d = cx * (g.L.x * g.V.x) + cy * (g.L.y * g.V.y) + cz * (g.L.z "
+                            "* g.V.z);\n"
+                            "  if (!(d > 0.0)) return 0.0;\n"
+                            "  return ks * pow(d, n);\n"};
+    return m;
+  }();
+  return t;
+}
+
+// A GLSL float literal: always with a point (1.0, 1.0e-04).
+std::string glsl_float(double v, const std::string& what) {
+  if (!std::isfinite(v))
+    throw DataError("parameter " + in_quotes(what) + " is not finite: it cannot be exported");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  if (s.find('.') == std::string::npos) {
+    const std::size_t e = s.find('e');
+    s.insert(e == std::string::npos ? s.size() : e, ".0");
+  }
+  return s;
+}
+
+std::string function_name(const std::string& component) {
+  std::string s = "alta_" + component;
+  for (char& c : s)
+    if (c == '-') c = '_';
+  return s;
+}
+
+const char* const kPreamble =
+    "const float ALTA_PI = 3.14159265358979323846;\n"
+    "\n"
+    "struct AltaGeometry {\n"
+    "  vec3 V;\n"
+    "  vec3 L;\n"
+    "  vec3 H;\n"
+    "  float cos_o;\n"
+    "  float cos_i;\n"
+    "  float cos_h;\n"
+    "  float v_dot_h;\n"
+    "  float v_dot_l;\n"
+    "};\n"
+    "\n"
+    "AltaGeometry alta_geometry(vec3 v, vec3 l) {\n"
+    "  AltaGeometry g;\n"
+    "  g.V = v;\n"
+    "  g.L = l;\n"
+    "  vec3 h = v + l;\n"
+    "  float n = length(h);\n"
+    "  g.H = n > 1.0e-12 ? h / n : vec3(0.0, 0.0, 1.0);\n"
+    "  g.cos_o = v.z;\n"
+    "  g.cos_i = l.z;\n"
+    "  g.cos_h = g.H.z;\n"
+    "  g.v_dot_h = dot(v, g.H);\n"
+    "  g.v_dot_l = dot(v, l);\n"
+    "  return g;\n"
+    "}\n";
+
+}  // namespace
+
+bool has_glsl_translation(const std::string& component_name) {
+  return translations().count(component_name) > 0;
+}
+
+std::string export_glsl(const Model& model, const GlslOptions& options) {
+  const int channels = model.channels();
+  if (channels != 1 && channels != 3)
+    throw DataError("the model has " + std::to_string(channels) +
+                    " channels: GLSL export needs 1 (luminance) or 3 (RGB)");
+  for (const auto& term : model.terms())
+    for (const auto& inst : term.factors)
+      if (!has_glsl_translation(inst.component->info().name))
+        throw DataError("component " + in_quotes(inst.component->info().name) +
+                        " has no GLSL translation yet");
+
+  std::string parameters, constants;
+  std::set<std::string> helpers_needed, components_done;
+  std::string functions;
+  std::vector<std::string> channel_sum(static_cast<std::size_t>(channels));
+  for (const auto& term : model.terms()) {
+    std::vector<std::string> products(static_cast<std::size_t>(channels));
+    for (const auto& inst : term.factors) {
+      const auto& info = inst.component->info();
+      const Translation& tr = translations().at(info.name);
+      for (const auto& h : tr.needs) helpers_needed.insert(h);
+      if (components_done.insert(info.name).second) {
+        std::string signature;
+        for (const auto& p : info.parameters) signature += "float " + p.name + ", ";
+        functions += "float " + function_name(info.name) + "(" + signature +
+                     "AltaGeometry g) {\n" + tr.body + "}\n\n";
+      }
+      for (const Parameter& p : inst.parameters)
+        for (std::size_t v = 0; v < p.values.size(); ++v) {
+          const int channel = p.shared() ? -1 : static_cast<int>(v);
+          const std::string id = parameter_identifier(inst.label, p.name, channel);
+          const std::string what =
+              inst.label + "." + p.name + (channel >= 0 ? "[" + std::to_string(v) + "]" : "");
+          const double value = p.values[v];
+          if (options.explorer && !p.fixed) {
+            const double span = std::max(1.0, 2.0 * std::fabs(value));
+            const double lo = std::isfinite(p.lower) ? p.lower : value - span;
+            const double hi = std::isfinite(p.upper) ? p.upper : value + span;
+            parameters += "float " + id + " " + glsl_float(lo, what) + " " +
+                          glsl_float(hi, what) + " " + glsl_float(value, what) + "\n";
+          } else {
+            constants += "const float " + id + " = " + glsl_float(value, what) + ";  // " + what +
+                         (p.fixed ? " (fixed)" : "") + "\n";
+          }
+        }
+      for (int c = 0; c < channels; ++c) {
+        std::string call = function_name(info.name) + "(";
+        for (const Parameter& p : inst.parameters)
+          call += parameter_identifier(inst.label, p.name, p.shared() ? -1 : c) + ", ";
+        call += "g)";
+        auto& prod = products[static_cast<std::size_t>(c)];
+        prod += (prod.empty() ? "" : " * ") + call;
+      }
+    }
+    for (int c = 0; c < channels; ++c) {
+      auto& sum = channel_sum[static_cast<std::size_t>(c)];
+      sum += (sum.empty() ? "" : "\n      + ") + products[static_cast<std::size_t>(c)];
+    }
+  }
+
+  std::string shader = "// alta-export-glsl: the model '" + model.expression() + "' (" +
+                       std::to_string(channels) + (channels == 1 ? " channel" : " channels") +
+                       "), without the N.L factor.\n";
+  shader += kPreamble;
+  if (!constants.empty()) shader += "\n" + constants;
+  shader += "\n";
+  for (const auto& [name, text] : helpers())
+    if (helpers_needed.count(name)) shader += text + "\n";
+  shader += functions;
+  shader +=
+      "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) {\n"
+      "  AltaGeometry g = alta_geometry(vec3(dot(V, X), dot(V, Y), dot(V, N)),\n"
+      "                                 vec3(dot(L, X), dot(L, Y), dot(L, N)));\n";
+  for (int c = 0; c < channels; ++c)
+    shader += "  float c" + std::to_string(c) + " = " + channel_sum[static_cast<std::size_t>(c)] +
+              ";\n";
+  shader += channels == 3 ? "  return vec3(c0, c1, c2);\n" : "  return vec3(c0);\n";
+  shader += "}\n";
+  if (!options.explorer) return shader;
+  return "analytic\n\n::begin parameters\n" + parameters + "::end parameters\n\n::begin shader\n" +
+         shader + "::end shader\n";
+}
+
+}  // namespace alta::model

@@ -1,0 +1,533 @@
+// Code exports compute the model libalta evaluates: the tests compile the
+// exported C++ header (with g++) and the GLSL (with glslangValidator, and as
+// C++ through a small vec3 shim), run them at random pairs of directions and
+// compare with Model::evaluate.
+#include "alta/model/export.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "alta/error.h"
+#include "alta/model/model.h"
+
+namespace {
+
+using alta::model::Geometry;
+using alta::model::Model;
+
+// A fresh temporary directory, removed with the object.
+class TempDir {
+ public:
+  TempDir() {
+    std::string t = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
+                    "/alta-export-test.XXXXXX";
+    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = t;
+  }
+  ~TempDir() { (void)std::system(("rm -rf '" + path_ + "'").c_str()); }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a shell command; its exit status, and its output and errors in *log.
+int run(const std::string& command, const TempDir& dir, std::string* log) {
+  const std::string out = dir.file("log.txt");
+  const int rc = std::system(("(" + command + ") > '" + out + "' 2>&1").c_str());
+  *log = read_file(out);
+  return rc;
+}
+
+// Pairs of unit directions (V, L), mostly above the horizon, some below.
+std::vector<std::array<double, 6>> random_directions(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto unit = [&](bool upper) {
+    for (;;) {
+      double v[3] = {u(rng), u(rng), u(rng)};
+      const double r = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (r < 0.1 || r > 1.0) continue;
+      if (upper) v[2] = std::fabs(v[2]);
+      return std::array<double, 3>{v[0] / r, v[1] / r, v[2] / r};
+    }
+  };
+  std::vector<std::array<double, 6>> d;
+  for (int i = 0; i < n; ++i) {
+    const bool upper = i % 10 != 9;
+    const auto v = unit(upper), l = unit(upper);
+    d.push_back({v[0], v[1], v[2], l[0], l[1], l[2]});
+  }
+  // Retro-reflection and normal incidence.
+  d.push_back({0.3, 0.4, std::sqrt(0.75), 0.3, 0.4, std::sqrt(0.75)});
+  d.push_back({0, 0, 1, 0, 0, 1});
+  return d;
+}
+
+std::string number(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string directions_literal(const std::vector<std::array<double, 6>>& dirs) {
+  std::string s = "static const double kDirections[][6] = {\n";
+  for (const auto& d : dirs) {
+    s += "  {";
+    for (int k = 0; k < 6; ++k) s += (k ? ", " : "") + number(d[static_cast<std::size_t>(k)]);
+    s += "},\n";
+  }
+  return s + "};\n";
+}
+
+// Reads whitespace-separated numbers.
+std::vector<double> numbers_of(const std::string& text) {
+  std::vector<double> v;
+  std::istringstream in(text);
+  std::string w;
+  while (in >> w) v.push_back(std::strtod(w.c_str(), nullptr));
+  return v;
+}
+
+// The largest relative difference between the program's values and the
+// model's, over every direction and channel.
+double max_relative_difference(const Model& m, const std::vector<std::array<double, 6>>& dirs,
+                               const std::vector<double>& got) {
+  const auto c = static_cast<std::size_t>(m.channels());
+  EXPECT_EQ(got.size(), dirs.size() * c);
+  if (got.size() != dirs.size() * c) return INFINITY;
+  double worst = 0;
+  std::vector<double> want(c);
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    m.evaluate(Geometry::from_cartesian(dirs[i].data()), want.data());
+    for (std::size_t k = 0; k < c; ++k) {
+      const double a = want[k], b = got[i * c + k];
+      if (a == b) continue;
+      const double scale = std::max(std::fabs(a), std::fabs(b));
+      const double rel = scale < 1e-300 ? 0.0 : std::fabs(a - b) / scale;
+      if (!(rel <= worst)) worst = std::isnan(rel) ? INFINITY : rel;
+    }
+  }
+  return worst;
+}
+
+Model rgb_lambert_beckmann() {
+  Model m = Model::parse("lambert + beckmann", 3);
+  m.parameter("kd").values = {0.11, 0.23, 0.37};
+  m.parameter("ks").values = {0.42, 0.55, 0.61};
+  m.parameter("alpha").values = {0.27};
+  m.relayout();
+  return m;
+}
+
+Model rgb_ggx_schlick_smith() {
+  Model m = Model::parse("lambert + ggx*schlick*smith-ggx", 3);
+  m.parameter("kd").values = {0.1, 0.2, 0.3};
+  m.parameter("ks").values = {0.5, 0.6, 0.7};
+  m.parameter("ggx.alpha").values = {0.21};
+  m.parameter("f0").values = {0.04, 0.05, 0.9};
+  m.parameter("smith-ggx.alpha").values = {0.33};
+  m.relayout();
+  return m;
+}
+
+Model gray_blinn() {
+  Model m = Model::parse("blinn", 1);
+  m.parameter("ks").values = {0.8};
+  m.parameter("n").values = {37.5};
+  m.relayout();
+  return m;
+}
+
+// --- C++ ---------------------------------------------------------------------
+
+// Compiles the exports of models (each in its own namespace) into one
+// program printing brdf() at dirs; the values, one model after another.
+std::vector<std::vector<double>> run_cpp_exports(const std::vector<Model>& models,
+                                                 const std::vector<std::array<double, 6>>& dirs) {
+  TempDir dir;
+  std::string main = "#include <cstdio>\n";
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const std::string h = "model" + std::to_string(i) + ".h";
+    write_file(dir.file(h), alta::model::export_cpp(models[i]));
+    main += "#define alta_export alta_export_" + std::to_string(i) + "\n#include \"" + h +
+            "\"\n#undef alta_export\n";
+  }
+  main += directions_literal(dirs);
+  main += "int main() {\n";
+  for (std::size_t i = 0; i < models.size(); ++i)
+    main += "  for (const auto& d : kDirections) {\n    const auto v = alta_export_" +
+            std::to_string(i) +
+            "::brdf(d, d + 3);\n    for (double x : v) std::printf(\"%.17g \", x);\n  }\n"
+            "  std::printf(\"\\n\");\n";
+  main += "  return 0;\n}\n";
+  write_file(dir.file("main.cpp"), main);
+  std::string log;
+  const int rc = run("cd '" + dir.file("") + "' && g++ -std=c++17 -Wall -Wextra -Werror -pedantic " +
+                         "-O1 -o prog main.cpp && ./prog > values.txt",
+                     dir, &log);
+  EXPECT_EQ(rc, 0) << log;
+  std::vector<std::vector<double>> out;
+  std::istringstream lines(read_file(dir.file("values.txt")));
+  std::string line;
+  while (std::getline(lines, line)) out.push_back(numbers_of(line));
+  out.resize(models.size());
+  return out;
+}
+
+TEST(ExportCpp, HeaderIsSelfContainedAndNamesEveryParameter) {
+  const std::string h = alta::model::export_cpp(rgb_lambert_beckmann());
+  EXPECT_NE(h.find("namespace alta_export"), std::string::npos);
+  EXPECT_NE(h.find("std::array<double, 3> brdf(const double V[3], const double L[3])"),
+            std::string::npos);
+  for (const char* name : {"lambert_kd_0", "lambert_kd_1", "lambert_kd_2", "beckmann_ks_0",
+                           "beckmann_ks_2", "beckmann_alpha"})
+    EXPECT_NE(h.find("constexpr double " + std::string(name) + " = "), std::string::npos) << name;
+  EXPECT_NE(h.find("// beckmann.ks[1]"), std::string::npos);
+  std::istringstream in(h);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("#include", 0) == 0) {
+      EXPECT_TRUE(line == "#include <array>" || line == "#include <cmath>") << line;
+    }
+  }
+}
+
+TEST(ExportCpp, CompiledHeaderAgreesWithModel) {
+  const std::vector<Model> models = {rgb_lambert_beckmann(), rgb_ggx_schlick_smith(),
+                                     gray_blinn()};
+  const auto dirs = random_directions(200, 1);
+  const auto values = run_cpp_exports(models, dirs);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double d = max_relative_difference(models[i], dirs, values[i]);
+    EXPECT_LE(d, 1e-12) << models[i].expression();
+    std::printf("[ figures  ] C++ export of '%s': max relative difference %g\n",
+                models[i].expression().c_str(), d);
+  }
+}
+
+// Every registered component, alone (lobes) or on a lambert lobe (factors),
+// at its initial parameter values.
+std::vector<Model> every_component_models() {
+  std::vector<Model> models;
+  for (const auto* c : alta::model::all_components()) {
+    const auto& info = c->info();
+    const std::string e =
+        info.kind == alta::model::ComponentKind::kLobe ? info.name : "lambert*" + info.name;
+    models.push_back(Model::parse(e, 3));
+  }
+  return models;
+}
+
+TEST(ExportCpp, EveryComponentAgreesWithModel) {
+  const auto models = every_component_models();
+  const auto dirs = random_directions(200, 2);
+  const auto values = run_cpp_exports(models, dirs);
+  double worst = 0;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double d = max_relative_difference(models[i], dirs, values[i]);
+    EXPECT_LE(d, 1e-12) << models[i].expression();
+    worst = std::max(worst, d);
+  }
+  std::printf("[ figures  ] C++ export, %zu components: max relative difference %g\n",
+              models.size(), worst);
+}
+
+// --- GLSL --------------------------------------------------------------------
+
+// GLSL's vocabulary in C++ (double precision): enough for the exports.
+constexpr const char* kGlslShim = R"(#include <cmath>
+#include <cstdio>
+namespace glsl {
+struct vec3 {
+  double x, y, z;
+  vec3() : x(0), y(0), z(0) {}
+  explicit vec3(double a) : x(a), y(a), z(a) {}
+  vec3(double a, double b, double c) : x(a), y(b), z(c) {}
+};
+inline vec3 operator+(vec3 a, vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline vec3 operator-(vec3 a, vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline vec3 operator*(vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+inline vec3 operator/(vec3 a, double s) { return {a.x / s, a.y / s, a.z / s}; }
+inline double dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline double length(vec3 a) { return std::sqrt(dot(a, a)); }
+inline vec3 normalize(vec3 a) { return a / length(a); }
+inline double min(double a, double b) { return b < a ? b : a; }
+inline double max(double a, double b) { return a < b ? b : a; }
+inline double clamp(double v, double lo, double hi) { return min(max(v, lo), hi); }
+inline double pow(double a, double b) { return std::pow(a, b); }
+inline double exp(double a) { return std::exp(a); }
+inline double sqrt(double a) { return std::sqrt(a); }
+inline double abs(double a) { return std::fabs(a); }
+}  // namespace glsl
+#define float double
+)";
+
+// Evaluates GLSL texts (each defining BRDF, with `uniforms` given values
+// before it) as C++ at dirs, seen in a rotated frame N, X, Y.
+std::vector<std::vector<double>> run_glsl_as_cpp(const std::vector<std::string>& shaders,
+                                                 const std::vector<std::string>& uniforms,
+                                                 const std::vector<std::array<double, 6>>& dirs) {
+  TempDir dir;
+  std::string main = kGlslShim;
+  for (std::size_t i = 0; i < shaders.size(); ++i)
+    main += "namespace glsl {\nnamespace m" + std::to_string(i) + " {\n" + uniforms[i] +
+            shaders[i] + "}\n}\n";
+  main += "#undef float\n" + directions_literal(dirs);
+  // A frame turned by 30 degrees about z then 20 about x: N, X, Y in world
+  // coordinates, directions mapped to the world by it.
+  main += R"(int main() {
+  using glsl::vec3;
+  const double a = 0.5235987755982988, b = 0.3490658503988659;
+  const vec3 X(std::cos(a), std::sin(a), 0.0);
+  const vec3 Y(-std::sin(a) * std::cos(b), std::cos(a) * std::cos(b), std::sin(b));
+  const vec3 N(std::sin(a) * std::sin(b), -std::cos(a) * std::sin(b), std::cos(b));
+  auto world = [&](const double* d) { return X * d[0] + Y * d[1] + N * d[2]; };
+)";
+  for (std::size_t i = 0; i < shaders.size(); ++i)
+    main += "  for (const auto& d : kDirections) {\n    const vec3 v = glsl::m" +
+            std::to_string(i) +
+            "::BRDF(world(d + 3), world(d), N, X, Y);\n"
+            "    std::printf(\"%.17g %.17g %.17g \", v.x, v.y, v.z);\n  }\n"
+            "  std::printf(\"\\n\");\n";
+  main += "  return 0;\n}\n";
+  write_file(dir.file("main.cpp"), main);
+  std::string log;
+  const int rc =
+      run("cd '" + dir.file("") + "' && g++ -std=c++17 -w -O1 -o prog main.cpp && ./prog > v.txt",
+          dir, &log);
+  EXPECT_EQ(rc, 0) << log;
+  std::vector<std::vector<double>> out;
+  std::istringstream lines(read_file(dir.file("v.txt")));
+  std::string line;
+  while (std::getline(lines, line)) out.push_back(numbers_of(line));
+  out.resize(shaders.size());
+  return out;
+}
+
+// The values of a 1-channel model's vec3 results: their first components
+// (after checking the three are equal).
+std::vector<double> channels_of(const Model& m, const std::vector<double>& rgb) {
+  if (m.channels() == 3) return rgb;
+  std::vector<double> v;
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+    EXPECT_EQ(rgb[i], rgb[i + 1]);
+    EXPECT_EQ(rgb[i], rgb[i + 2]);
+    v.push_back(rgb[i]);
+  }
+  return v;
+}
+
+// Runs glslangValidator on a fragment shader calling BRDF.
+void expect_valid_glsl(const std::string& prelude, const std::string& shader,
+                       const std::string& what) {
+  TempDir dir;
+  write_file(dir.file("brdf.frag"),
+             "#version 330\n" + prelude + shader +
+                 "out vec4 color;\nvoid main() {\n  vec3 n = vec3(0.0, 0.0, 1.0);\n"
+                 "  vec3 l = normalize(vec3(0.3, 0.2, 0.9));\n"
+                 "  vec3 v = normalize(vec3(-0.3, 0.1, 0.8));\n"
+                 "  color = vec4(BRDF(l, v, n, vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)), 1.0);\n}\n");
+  std::string log;
+  const int rc = run("glslangValidator '" + dir.file("brdf.frag") + "'", dir, &log);
+  EXPECT_EQ(rc, 0) << what << ":\n" << log << "\n" << read_file(dir.file("brdf.frag"));
+}
+
+TEST(ExportGlsl, ValidatesAndAgreesWithModel) {
+  const std::vector<Model> models = {rgb_lambert_beckmann(), rgb_ggx_schlick_smith(),
+                                     gray_blinn()};
+  std::vector<std::string> shaders;
+  for (const auto& m : models) {
+    shaders.push_back(alta::model::export_glsl(m));
+    expect_valid_glsl("", shaders.back(), m.expression());
+  }
+  const auto dirs = random_directions(200, 3);
+  const auto values = run_glsl_as_cpp(shaders, std::vector<std::string>(shaders.size()), dirs);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double d = max_relative_difference(models[i], dirs, channels_of(models[i], values[i]));
+    EXPECT_LE(d, 1e-6) << models[i].expression();
+    std::printf("[ figures  ] GLSL export of '%s' (as C++): max relative difference %g\n",
+                models[i].expression().c_str(), d);
+  }
+}
+
+TEST(ExportGlsl, EveryTranslatedComponentValidatesAndAgrees) {
+  std::vector<Model> models;
+  for (auto& m : every_component_models())
+    if (alta::model::has_glsl_translation(m.terms()[0].factors.back().component->info().name))
+      models.push_back(std::move(m));
+  EXPECT_GE(models.size(), 15u);
+  std::vector<std::string> shaders;
+  for (const auto& m : models) {
+    shaders.push_back(alta::model::export_glsl(m));
+    expect_valid_glsl("", shaders.back(), m.expression());
+  }
+  const auto dirs = random_directions(200, 4);
+  const auto values = run_glsl_as_cpp(shaders, std::vector<std::string>(shaders.size()), dirs);
+  double worst = 0;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double d = max_relative_difference(models[i], dirs, channels_of(models[i], values[i]));
+    EXPECT_LE(d, 1e-6) << models[i].expression();
+    worst = std::max(worst, d);
+  }
+  std::printf("[ figures  ] GLSL export, %zu components (as C++): max relative difference %g\n",
+              models.size(), worst);
+}
+
+TEST(ExportGlsl, UntranslatedComponentIsOneDataError) {
+  for (const auto* c : alta::model::all_components()) {
+    const auto& info = c->info();
+    if (alta::model::has_glsl_translation(info.name)) continue;
+    const std::string e =
+        info.kind == alta::model::ComponentKind::kLobe ? info.name : "lambert*" + info.name;
+    try {
+      (void)alta::model::export_glsl(Model::parse(e, 3));
+      ADD_FAILURE() << e << " exported";
+    } catch (const alta::DataError& err) {
+      EXPECT_EQ(std::string(err.what()),
+                "component '" + info.name + "' has no GLSL translation yet");
+    }
+  }
+}
+
+// The parts of a BRDF Explorer file: its parameter lines and its shader.
+struct ExplorerFile {
+  std::vector<std::vector<std::string>> parameters;
+  std::string shader;
+};
+
+ExplorerFile parse_explorer(const std::string& text) {
+  ExplorerFile f;
+  std::istringstream in(text);
+  std::string line;
+  EXPECT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "analytic");
+  enum { kNone, kParameters, kShader } where = kNone;
+  int blocks = 0;
+  while (std::getline(in, line)) {
+    if (line == "::begin parameters") {
+      EXPECT_EQ(where, kNone);
+      where = kParameters;
+    } else if (line == "::end parameters") {
+      EXPECT_EQ(where, kParameters);
+      where = kNone;
+      ++blocks;
+    } else if (line == "::begin shader") {
+      EXPECT_EQ(where, kNone);
+      where = kShader;
+    } else if (line == "::end shader") {
+      EXPECT_EQ(where, kShader);
+      where = kNone;
+      ++blocks;
+    } else if (where == kParameters) {
+      std::istringstream w(line);
+      std::vector<std::string> words;
+      std::string word;
+      while (w >> word) words.push_back(word);
+      f.parameters.push_back(words);
+    } else if (where == kShader) {
+      EXPECT_NE(line.rfind("#", 0), 0u) << "a line starting with # in the shader: " << line;
+      f.shader += line + "\n";
+    } else {
+      EXPECT_TRUE(line.empty()) << line;
+    }
+  }
+  EXPECT_EQ(blocks, 2);
+  return f;
+}
+
+// Every number in a GLSL text, outside comments, is a float literal (has a
+// point): 1.0, 2.5e-3, never 1.
+void expect_float_literals_only(const std::string& text) {
+  std::string s;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) s += line.substr(0, line.find("//")) + "\n";
+  auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (ident(s[i]) && !std::isdigit(static_cast<unsigned char>(s[i]))) {
+      while (i < s.size() && ident(s[i])) ++i;  // an identifier, digits and all
+      continue;
+    }
+    if (!std::isdigit(static_cast<unsigned char>(s[i]))) continue;
+    std::size_t j = i;
+    bool point = false;
+    while (j < s.size() && (std::isdigit(static_cast<unsigned char>(s[j])) || s[j] == '.'))
+      point |= s[j++] == '.';
+    EXPECT_TRUE(point) << "integer literal at: " << s.substr(i > 20 ? i - 20 : 0, 40);
+    if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
+      ++j;
+      if (j < s.size() && (s[j] == '-' || s[j] == '+')) ++j;
+      while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+    }
+    i = j;
+  }
+}
+
+TEST(ExportGlsl, ExplorerFileHasEveryFreeParameterAndCompiles) {
+  const std::vector<Model> models = {rgb_lambert_beckmann(), rgb_ggx_schlick_smith(),
+                                     gray_blinn()};
+  std::vector<std::string> shaders, uniforms;
+  for (const auto& m : models) {
+    const ExplorerFile f = parse_explorer(alta::model::export_glsl(m, {true}));
+    EXPECT_EQ(f.parameters.size(), static_cast<std::size_t>(m.free_count()));
+    std::string decl, values;
+    for (const auto& p : f.parameters) {
+      ASSERT_EQ(p.size(), 5u);
+      EXPECT_EQ(p[0], "float");
+      const double lo = std::stod(p[2]), hi = std::stod(p[3]), def = std::stod(p[4]);
+      EXPECT_TRUE(std::isfinite(lo) && std::isfinite(hi) && lo <= def && def <= hi) << p[1];
+      for (const std::string& n : {p[2], p[3], p[4]})
+        EXPECT_NE(n.find('.'), std::string::npos) << n;
+      decl += "uniform float " + p[1] + ";\n";
+      values += "const double " + p[1] + " = " + p[4] + ";\n";
+    }
+    // Every free parameter value, by its name.
+    for (const std::string& name : m.free_names()) {
+      std::string id = name;
+      for (char& c : id)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      if (id.back() == '_') id.pop_back();
+      bool found = false;
+      for (const auto& p : f.parameters) found |= p[1] == id;
+      EXPECT_TRUE(found) << name << " (" << id << ")";
+    }
+    expect_float_literals_only(f.shader);
+    expect_valid_glsl(decl, f.shader, m.expression() + " --explorer");
+    shaders.push_back(f.shader);
+    uniforms.push_back(values);
+  }
+  const auto dirs = random_directions(200, 5);
+  const auto values = run_glsl_as_cpp(shaders, uniforms, dirs);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double d = max_relative_difference(models[i], dirs, channels_of(models[i], values[i]));
+    EXPECT_LE(d, 1e-6) << models[i].expression();
+    std::printf("[ figures  ] BRDF Explorer shader of '%s' (as C++): max relative difference %g\n",
+                models[i].expression().c_str(), d);
+  }
+}
+
+TEST(ExportGlsl, PlainFunctionHasFloatLiteralsOnly) {
+  for (const auto& m : every_component_models())
+    if (alta::model::has_glsl_translation(m.terms()[0].factors.back().component->info().name))
+      expect_float_literals_only(alta::model::export_glsl(m));
+}
+
+}  // namespace
