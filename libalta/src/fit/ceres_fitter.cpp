@@ -1,10 +1,10 @@
-// Ceres sees the data in blocks of samples. Each block's cost function does
-// not return the block's residuals (three per sample for RGB: millions in
-// all, and a Jacobian of that many rows), but an equivalent residual of
-// P + 1 numbers for P free parameters: with [J r] the block's Jacobian and
-// residuals, and G = [J r]^T [J r] = R^T R for a square R, the residual
-// R[:, P] and Jacobian R[:, 0:P] have the same norm (the same cost) and the
-// same Gauss-Newton model ||J d + r||^2 as the block itself. Levenberg-
+// Ceres sees the data as one residual block, which does not return the
+// residuals (three per sample for RGB: millions in all, and a Jacobian of
+// that many rows), but an equivalent residual of P + 1 numbers for P free
+// parameters: with [J r] the Jacobian and residuals, and
+// G = [J r]^T [J r] = R^T R for a square R, the residual R[:, P] and
+// Jacobian R[:, 0:P] have the same norm (the same cost) and the same
+// Gauss-Newton model ||J d + r||^2 as the data themselves. Levenberg-
 // Marquardt uses nothing else, so the iterations are those on the full
 // problem, with memory for the data alone.
 #include "fit/ceres_fitter.h"
@@ -22,13 +22,13 @@
 namespace alta::fit {
 namespace {
 
-class BlockCost final : public ceres::CostFunction {
+// The whole data as one residual block of P + 1 numbers (see the comment at
+// the top): Ceres' own overhead is then independent of the number of
+// samples, and the samples are spread over threads by Problem.
+class WholeCost final : public ceres::CostFunction {
  public:
-  BlockCost(const Problem& problem, std::size_t block)
-      : problem_(problem),
-        begin_(problem.block_begin(block)),
-        end_(problem.block_end(block)),
-        p_(problem.parameters()) {
+  WholeCost(const Problem& problem, int threads)
+      : problem_(problem), threads_(threads), p_(problem.parameters()) {
     set_num_residuals(p_ + 1);
     mutable_parameter_block_sizes()->push_back(p_);
   }
@@ -38,13 +38,13 @@ class BlockCost final : public ceres::CostFunction {
     const double* x = parameters[0];
     if (!jacobians || !jacobians[0]) {
       double ss = 0;
-      if (!problem_.sum_of_squares(x, begin_, end_, &ss)) return false;
+      if (!problem_.cost(x, threads_, &ss)) return false;
       for (int i = 0; i < p_; ++i) residuals[i] = 0;
       residuals[p_] = std::sqrt(ss);
       return true;
     }
     Eigen::MatrixXd gram, r;
-    if (!problem_.gram(x, begin_, end_, gram)) return false;
+    if (!problem_.total_gram(x, threads_, gram)) return false;
     compressed_residual(gram, r);
     for (int i = 0; i <= p_; ++i) {
       residuals[i] = r(i, p_);
@@ -55,7 +55,7 @@ class BlockCost final : public ceres::CostFunction {
 
  private:
   const Problem& problem_;
-  std::size_t begin_, end_;
+  int threads_;
   int p_;
 };
 
@@ -73,8 +73,7 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem cp(problem_options);
-  for (std::size_t b = 0; b < problem.blocks(); ++b)
-    cp.AddResidualBlock(new BlockCost(problem, b), nullptr, x.data());
+  cp.AddResidualBlock(new WholeCost(problem, options.threads), nullptr, x.data());
   for (int i = 0; i < p; ++i) {
     if (std::isfinite(lower[i])) cp.SetParameterLowerBound(x.data(), i, lower[i]);
     if (std::isfinite(upper[i])) cp.SetParameterUpperBound(x.data(), i, upper[i]);
@@ -84,7 +83,7 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = options.max_iterations;
-  so.num_threads = options.threads;
+  so.num_threads = 1;  // one residual block: Problem spreads the samples over threads
   so.function_tolerance = 1e-12;
   so.parameter_tolerance = 1e-12;
   so.gradient_tolerance = 1e-14;
