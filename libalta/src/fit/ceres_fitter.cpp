@@ -43,9 +43,16 @@ class WholeCost final : public ceres::CostFunction {
       residuals[p_] = std::sqrt(ss);
       return true;
     }
-    Eigen::MatrixXd gram, r;
-    if (!problem_.total_gram(x, threads_, gram)) return false;
-    compressed_residual(gram, r);
+    // Ceres asks for the Jacobian at the same point more than once (after a
+    // step it evaluates the new point again): keep the last one.
+    if (cached_x_.size() != static_cast<std::size_t>(p_) ||
+        !std::equal(cached_x_.begin(), cached_x_.end(), x)) {
+      Eigen::MatrixXd gram;
+      if (!problem_.total_gram(x, threads_, gram)) return false;
+      compressed_residual(gram, cached_r_);
+      cached_x_.assign(x, x + p_);
+    }
+    const Eigen::MatrixXd& r = cached_r_;
     for (int i = 0; i <= p_; ++i) {
       residuals[i] = r(i, p_);
       for (int j = 0; j < p_; ++j) jacobians[0][i * p_ + j] = r(i, j);
@@ -57,6 +64,9 @@ class WholeCost final : public ceres::CostFunction {
   const Problem& problem_;
   int threads_;
   int p_;
+  // Evaluate is called from one thread (one residual block, num_threads 1).
+  mutable std::vector<double> cached_x_;
+  mutable Eigen::MatrixXd cached_r_;
 };
 
 }  // namespace
@@ -96,7 +106,7 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   model::FitSummary s;
   s.fitter = "ceres";
   s.metric = name(options.metric);
-  s.termination = summary.message;
+  s.termination = summary.message + " (" + std::to_string(summary.num_jacobian_evaluations) + " Jacobian, " + std::to_string(summary.num_residual_evaluations) + " residual evaluations)";
   s.converged = summary.termination_type == ceres::CONVERGENCE;
   s.iterations = static_cast<int>(summary.iterations.size()) - 1;
   s.initial_cost = 2 * summary.initial_cost;  // Ceres reports half the sum of squares
