@@ -12,33 +12,12 @@
 #include "alta/fit/fitter.h"
 #include "alta/model/model.h"
 #include "alta/param/parametrization.h"
+#include "fit_test_util.h"
 
 namespace alta::fit {
 namespace {
 
-// Samples of a known model at random upper-hemisphere direction pairs.
-FitData synthetic(const model::Model& truth, std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  stream::Header h;
-  h.parametrization = param::Parametrization::kCartesian;
-  h.dim_in = 6;
-  h.dim_out = truth.channels();
-  stream::SampleBlock b(6, truth.channels(), false);
-  std::vector<double> y(static_cast<std::size_t>(truth.channels()));
-  for (std::size_t i = 0; i < n; ++i) {
-    double d[6];
-    for (int k = 0; k < 2; ++k) {
-      const double z = 0.05 + 0.95 * u(rng), phi = 2 * M_PI * u(rng), r = std::sqrt(1 - z * z);
-      d[3 * k] = r * std::cos(phi);
-      d[3 * k + 1] = r * std::sin(phi);
-      d[3 * k + 2] = z;
-    }
-    truth.evaluate(model::Geometry::from_cartesian(d), y.data());
-    b.push_back(d, y.data());
-  }
-  return FitData::from_samples(h, b);
-}
+using test::synthetic;
 
 // Lambert + Beckmann, RGB, one alpha for all channels; fitted from the
 // components' defaults (kd 0.5, ks 0.5, alpha 0.3).

@@ -1,0 +1,39 @@
+// Synthetic data for the fitting tests: samples of a known model.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "alta/fit/fit_data.h"
+#include "alta/model/model.h"
+#include "alta/param/parametrization.h"
+
+namespace alta::test {
+
+// Samples of truth at n random upper-hemisphere direction pairs (both
+// cosines at least 0.05), in CARTESIAN.
+inline fit::FitData synthetic(const model::Model& truth, std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  stream::Header h;
+  h.parametrization = param::Parametrization::kCartesian;
+  h.dim_in = 6;
+  h.dim_out = truth.channels();
+  stream::SampleBlock b(6, truth.channels(), false);
+  std::vector<double> y(static_cast<std::size_t>(truth.channels()));
+  for (std::size_t i = 0; i < n; ++i) {
+    double d[6];
+    for (int k = 0; k < 2; ++k) {
+      const double z = 0.05 + 0.95 * u(rng), phi = 2 * M_PI * u(rng), r = std::sqrt(1 - z * z);
+      d[3 * k] = r * std::cos(phi);
+      d[3 * k + 1] = r * std::sin(phi);
+      d[3 * k + 2] = z;
+    }
+    truth.evaluate(model::Geometry::from_cartesian(d), y.data());
+    b.push_back(d, y.data());
+  }
+  return fit::FitData::from_samples(h, b);
+}
+
+}  // namespace alta::test
