@@ -1,7 +1,5 @@
 // alta-write-text: an alta stream as ALTA text (or, with --binary, ALTA
 // binary) data.
-#include <unistd.h>
-
 #include <memory>
 
 #include "alta/cli/tool.h"
@@ -35,9 +33,7 @@ int main(int argc, char** argv) {
                       "Write ALTA binary data (#FORMAT binary) instead of text");
   return tool.run(argc, argv, [&] {
     // Binary output is refused on a terminal like any binary format.
-    if (options.binary && tool.output_fd() == 1 && ::isatty(1))
-      throw alta::CannotCreateError(
-          "refusing to write binary data to a terminal; redirect it to a file or use -o FILE");
+    if (options.binary) tool.set_output_kind(alta::cli::OutputKind::kBinary);
     run(tool, options);
   });
 }

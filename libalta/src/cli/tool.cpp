@@ -171,7 +171,6 @@ std::unique_ptr<stream::SampleSink> Tool::with_history(stream::SampleSink& next)
   return std::make_unique<stream::HistoryStamp>(command_line_, next);
 }
 
-void Tool::add_history(stream::Header& header) const { header.history.push_back(command_line_); }
 
 void Tool::verbose(const std::string& message) const {
   if (verbosity_ > 0) std::cerr << name_ << ": " << message << '\n';

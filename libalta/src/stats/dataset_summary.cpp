@@ -97,7 +97,7 @@ std::string format_summary(const DatasetSummary& s) {
     }
   }
   for (const auto& m : h.metadata)
-    out += "metadata:        " + (m.key == "#" ? std::string("#") : m.key) + " " + m.value + "\n";
+    out += "metadata:        " + m.key + " " + m.value + "\n";
   for (std::size_t i = 0; i < h.history.size(); ++i)
     out += "history " + std::to_string(i + 1) + ":       " + h.history[i] + "\n";
   return out;

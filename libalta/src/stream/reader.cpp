@@ -408,14 +408,6 @@ void StreamReader::set_warning_handler(std::function<void(const std::string&)> h
   impl_->warning_ = std::move(handler);
 }
 
-bool read_dataset(StreamReader& reader, Header& header, SampleBlock& samples) {
-  if (!reader.next_dataset(header)) return false;
-  samples.reset(header.dim_in, header.dim_out, header.has_bounds());
-  if (header.sample_count) samples.reserve(*header.sample_count);
-  SampleView v;
-  while (reader.next_chunk(v)) samples.append(v);
-  return true;
-}
 
 void dump_stream(const std::string& path, DumpFormat format,
                  const std::function<void(const std::string&)>& out) {

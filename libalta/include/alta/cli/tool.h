@@ -64,6 +64,9 @@ class Tool {
   // The output descriptor (stdout, or a temporary beside -o FILE), opened on
   // first use. Refuses a terminal for binary output.
   int output_fd();
+  // Changes what the output is, for a tool whose options decide it (text or
+  // binary); before the output is first used.
+  void set_output_kind(OutputKind kind) { output_kind_ = kind; }
   // An alta stream on the output, opened on first use.
   stream::StreamWriter& output_stream();
   // The output stream behind a sink that adds this tool's command line to
@@ -74,8 +77,6 @@ class Tool {
 
   // The command line as a shell would re-run it, for a header's history.
   const std::string& command_line() const { return command_line_; }
-  // Appends this tool's command line to header.history.
-  void add_history(stream::Header& header) const;
 
   int verbosity() const { return verbosity_; }
   bool quiet() const { return quiet_; }

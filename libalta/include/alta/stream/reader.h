@@ -71,9 +71,5 @@ class StreamReader {
   std::unique_ptr<Impl> impl_;
 };
 
-// Reads every sample of the next dataset into memory. For tools that need
-// all of them at once (writers of whole-file formats, fitters). Returns false
-// at the end of the stream.
-bool read_dataset(StreamReader& reader, Header& header, SampleBlock& samples);
 
 }  // namespace alta::stream
