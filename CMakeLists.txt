@@ -29,6 +29,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 set(ALTA_WARNINGS -Wall -Wextra -Werror)
+# GCC 12 at -O3 reports overlapping or null memcpy arguments inside
+# std::string and std::vector code that cannot reach them (its known false
+# positives); they stay warnings so that a Release build is not refused.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND ALTA_WARNINGS -Wno-error=restrict -Wno-error=nonnull -Wno-error=stringop-overflow)
+endif()
 
 # The wire schema, compiled into libalta. Generated code stays private:
 # Cap'n Proto types never appear in public headers.
