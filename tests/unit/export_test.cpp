@@ -274,28 +274,32 @@ inline double max(double a, double b) { return a < b ? b : a; }
 inline double clamp(double v, double lo, double hi) { return min(max(v, lo), hi); }
 inline double pow(double a, double b) { return std::pow(a, b); }
 inline double exp(double a) { return std::exp(a); }
+inline double log(double a) { return std::log(a); }
 inline double sqrt(double a) { return std::sqrt(a); }
+inline double acos(double a) { return std::acos(a); }
 inline double abs(double a) { return std::fabs(a); }
 }  // namespace glsl
 #define float double
 )";
 
 // Evaluates GLSL texts (each defining BRDF, with `uniforms` given values
-// before it) as C++ at dirs, seen in a rotated frame N, X, Y.
+// before it) as C++ at dirs, seen in a frame N, X, Y: turned (by 30 degrees
+// about z then 20 about x), or the model's own (whose dot products are then
+// exact, so that the geometry is Geometry's to the bit and every guard of a
+// component meets the same numbers as libalta's).
 std::vector<std::vector<double>> run_glsl_as_cpp(const std::vector<std::string>& shaders,
                                                  const std::vector<std::string>& uniforms,
-                                                 const std::vector<std::array<double, 6>>& dirs) {
+                                                 const std::vector<std::array<double, 6>>& dirs,
+                                                 bool turned = true) {
   TempDir dir;
   std::string main = kGlslShim;
   for (std::size_t i = 0; i < shaders.size(); ++i)
     main += "namespace glsl {\nnamespace m" + std::to_string(i) + " {\n" + uniforms[i] +
             shaders[i] + "}\n}\n";
   main += "#undef float\n" + directions_literal(dirs);
-  // A frame turned by 30 degrees about z then 20 about x: N, X, Y in world
-  // coordinates, directions mapped to the world by it.
-  main += R"(int main() {
-  using glsl::vec3;
-  const double a = 0.5235987755982988, b = 0.3490658503988659;
+  main += std::string("int main() {\n  using glsl::vec3;\n  const bool turned = ") +
+          (turned ? "true" : "false") + ";\n";
+  main += R"(  const double a = turned ? 0.5235987755982988 : 0.0, b = turned ? 0.3490658503988659 : 0.0;
   const vec3 X(std::cos(a), std::sin(a), 0.0);
   const vec3 Y(-std::sin(a) * std::cos(b), std::cos(a) * std::cos(b), std::sin(b));
   const vec3 N(std::sin(a) * std::sin(b), -std::cos(a) * std::sin(b), std::cos(b));
@@ -320,6 +324,31 @@ std::vector<std::vector<double>> run_glsl_as_cpp(const std::vector<std::string>&
   while (std::getline(lines, line)) out.push_back(numbers_of(line));
   out.resize(shaders.size());
   return out;
+}
+
+// The cases the components guard against, in the model's frame, exactly:
+// grazing and below-horizon directions, H undefined (V = -L), H = N
+// (mirror directions: hx^2 + hy^2 = 0), Schlick's back vector undefined
+// (V = (L.x, L.y, -L.z)) or below the horizon, and cosines a rounding past 1.
+std::vector<std::array<double, 6>> degenerate_directions() {
+  const double z = std::sqrt(1.0 - 1e-12);
+  return {
+      {0, 0, 1, 0, 0, 1},
+      {0.36, 0.48, 0.8, 0.36, 0.48, 0.8},            // retro-reflection: K = N
+      {-0.36, -0.48, 0.8, 0.36, 0.48, 0.8},          // mirror: H = N
+      {-0.6, 0, 0.8, 0.6, 0, 0.8},                   // mirror along x
+      {0.36, 0.48, 0.8, -0.36, -0.48, -0.8},         // V = -L
+      {0.6, 0.8, 0, -0.6, -0.8, 0},                  // V = -L, both grazing
+      {1, 0, 0, 0.36, 0.48, 0.8},                    // V grazing
+      {0.36, 0.48, 0.8, 0, 1, 0},                    // L grazing
+      {0, 1, 0, 0, 1, 0},                            // both grazing, V = L: K undefined
+      {0.36, 0.48, -0.8, 0.36, 0.48, 0.8},           // K undefined
+      {0, 0.6, -0.8, 0.8, 0, 0.6},                   // K below the horizon
+      {0.36, 0.48, -0.8, -0.6, 0, -0.8},             // both below
+      {z, 0, 1e-6, 0.36, 0.48, 0.8},                 // V a millionth above grazing
+      {0.36, 0.48, 0.8, 0, -z, 1e-6},                // L a millionth above grazing
+      {0, 0, 1.0000000000000002, 0, 0, 1.0000000000000002},  // cosines past 1
+  };
 }
 
 // The values of a 1-channel model's vec3 results: their first components
@@ -348,63 +377,6 @@ void expect_valid_glsl(const std::string& prelude, const std::string& shader,
   std::string log;
   const int rc = run("glslangValidator '" + dir.file("brdf.frag") + "'", dir, &log);
   EXPECT_EQ(rc, 0) << what << ":\n" << log << "\n" << read_file(dir.file("brdf.frag"));
-}
-
-TEST(ExportGlsl, ValidatesAndAgreesWithModel) {
-  const std::vector<Model> models = {rgb_lambert_beckmann(), rgb_ggx_schlick_smith(),
-                                     gray_blinn()};
-  std::vector<std::string> shaders;
-  for (const auto& m : models) {
-    shaders.push_back(alta::model::export_glsl(m));
-    expect_valid_glsl("", shaders.back(), m.expression());
-  }
-  const auto dirs = random_directions(200, 3);
-  const auto values = run_glsl_as_cpp(shaders, std::vector<std::string>(shaders.size()), dirs);
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    const double d = max_relative_difference(models[i], dirs, channels_of(models[i], values[i]));
-    EXPECT_LE(d, 1e-6) << models[i].expression();
-    std::printf("[ figures  ] GLSL export of '%s' (as C++): max relative difference %g\n",
-                models[i].expression().c_str(), d);
-  }
-}
-
-TEST(ExportGlsl, EveryTranslatedComponentValidatesAndAgrees) {
-  std::vector<Model> models;
-  for (auto& m : every_component_models())
-    if (alta::model::has_glsl_translation(m.terms()[0].factors.back().component->info().name))
-      models.push_back(std::move(m));
-  EXPECT_GE(models.size(), 15u);
-  std::vector<std::string> shaders;
-  for (const auto& m : models) {
-    shaders.push_back(alta::model::export_glsl(m));
-    expect_valid_glsl("", shaders.back(), m.expression());
-  }
-  const auto dirs = random_directions(200, 4);
-  const auto values = run_glsl_as_cpp(shaders, std::vector<std::string>(shaders.size()), dirs);
-  double worst = 0;
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    const double d = max_relative_difference(models[i], dirs, channels_of(models[i], values[i]));
-    EXPECT_LE(d, 1e-6) << models[i].expression();
-    worst = std::max(worst, d);
-  }
-  std::printf("[ figures  ] GLSL export, %zu components (as C++): max relative difference %g\n",
-              models.size(), worst);
-}
-
-TEST(ExportGlsl, UntranslatedComponentIsOneDataError) {
-  for (const auto* c : alta::model::all_components()) {
-    const auto& info = c->info();
-    if (alta::model::has_glsl_translation(info.name)) continue;
-    const std::string e =
-        info.kind == alta::model::ComponentKind::kLobe ? info.name : "lambert*" + info.name;
-    try {
-      (void)alta::model::export_glsl(Model::parse(e, 3));
-      ADD_FAILURE() << e << " exported";
-    } catch (const alta::DataError& err) {
-      EXPECT_EQ(std::string(err.what()),
-                "component '" + info.name + "' has no GLSL translation yet");
-    }
-  }
 }
 
 // The parts of a BRDF Explorer file: its parameter lines and its shader.
@@ -481,53 +453,268 @@ void expect_float_literals_only(const std::string& text) {
   }
 }
 
-TEST(ExportGlsl, ExplorerFileHasEveryFreeParameterAndCompiles) {
-  const std::vector<Model> models = {rgb_lambert_beckmann(), rgb_ggx_schlick_smith(),
-                                     gray_blinn()};
+// A shader to run as C++, with the values of its uniforms.
+struct GlslProgram {
+  std::string shader, uniforms;
+};
+
+// Exports a model as the plain function or as a BRDF Explorer file,
+// checking on the way what either form promises (valid GLSL, float
+// literals only; for the file, one adjustable parameter per free value,
+// within its range, and no '#' line).
+GlslProgram checked_glsl(const Model& m, bool explorer) {
+  if (!explorer) {
+    const std::string shader = alta::model::export_glsl(m);
+    expect_float_literals_only(shader);
+    expect_valid_glsl("", shader, m.expression());
+    return {shader, ""};
+  }
+  const ExplorerFile f = parse_explorer(alta::model::export_glsl(m, {true}));
+  EXPECT_EQ(f.parameters.size(), static_cast<std::size_t>(m.free_count())) << m.expression();
+  std::string decl, values;
+  for (const auto& p : f.parameters) {
+    EXPECT_EQ(p.size(), 5u);
+    if (p.size() != 5) continue;
+    EXPECT_EQ(p[0], "float");
+    const double lo = std::stod(p[2]), hi = std::stod(p[3]), def = std::stod(p[4]);
+    EXPECT_TRUE(std::isfinite(lo) && std::isfinite(hi) && lo <= def && def <= hi) << p[1];
+    for (const std::string& n : {p[2], p[3], p[4]})
+      EXPECT_NE(n.find('.'), std::string::npos) << n;
+    decl += "uniform float " + p[1] + ";\n";
+    values += "const double " + p[1] + " = " + p[4] + ";\n";
+  }
+  // Every free parameter value, by its name.
+  for (const std::string& name : m.free_names()) {
+    std::string id = name;
+    for (char& c : id)
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    if (id.back() == '_') id.pop_back();
+    bool found = false;
+    for (const auto& p : f.parameters) found |= p.size() == 5 && p[1] == id;
+    EXPECT_TRUE(found) << name << " (" << id << ")";
+  }
+  expect_float_literals_only(f.shader);
+  expect_valid_glsl(decl, f.shader, m.expression() + " --explorer");
+  return {f.shader, values};
+}
+
+// Each model's largest relative difference from Model::evaluate, as GLSL
+// run as C++: at random directions in a turned frame, and at the
+// degenerate ones in the model's frame.
+std::vector<double> glsl_differences(const std::vector<Model>& models, bool explorer,
+                                     unsigned seed) {
   std::vector<std::string> shaders, uniforms;
   for (const auto& m : models) {
-    const ExplorerFile f = parse_explorer(alta::model::export_glsl(m, {true}));
-    EXPECT_EQ(f.parameters.size(), static_cast<std::size_t>(m.free_count()));
-    std::string decl, values;
-    for (const auto& p : f.parameters) {
-      ASSERT_EQ(p.size(), 5u);
-      EXPECT_EQ(p[0], "float");
-      const double lo = std::stod(p[2]), hi = std::stod(p[3]), def = std::stod(p[4]);
-      EXPECT_TRUE(std::isfinite(lo) && std::isfinite(hi) && lo <= def && def <= hi) << p[1];
-      for (const std::string& n : {p[2], p[3], p[4]})
-        EXPECT_NE(n.find('.'), std::string::npos) << n;
-      decl += "uniform float " + p[1] + ";\n";
-      values += "const double " + p[1] + " = " + p[4] + ";\n";
-    }
-    // Every free parameter value, by its name.
-    for (const std::string& name : m.free_names()) {
-      std::string id = name;
-      for (char& c : id)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      if (id.back() == '_') id.pop_back();
-      bool found = false;
-      for (const auto& p : f.parameters) found |= p[1] == id;
-      EXPECT_TRUE(found) << name << " (" << id << ")";
-    }
-    expect_float_literals_only(f.shader);
-    expect_valid_glsl(decl, f.shader, m.expression() + " --explorer");
-    shaders.push_back(f.shader);
-    uniforms.push_back(values);
+    const GlslProgram p = checked_glsl(m, explorer);
+    shaders.push_back(p.shader);
+    uniforms.push_back(p.uniforms);
   }
-  const auto dirs = random_directions(200, 5);
+  const auto dirs = random_directions(200, seed);
+  const auto edges = degenerate_directions();
   const auto values = run_glsl_as_cpp(shaders, uniforms, dirs);
+  const auto edge_values = run_glsl_as_cpp(shaders, uniforms, edges, false);
+  std::vector<double> d;
+  for (std::size_t i = 0; i < models.size(); ++i)
+    d.push_back(std::max(
+        max_relative_difference(models[i], dirs, channels_of(models[i], values[i])),
+        max_relative_difference(models[i], edges, channels_of(models[i], edge_values[i]))));
+  return d;
+}
+
+// The bound of every comparison: the translations compute what the C++
+// does, in the same order, but smith-beckmann's erf is an approximation
+// (1.2e-7 relative), squared by its two G1 factors.
+constexpr double kGlslBound = 1e-6;
+
+// Checks each model's difference against the bound, and prints it.
+void expect_glsl_agrees(const std::vector<Model>& models, bool explorer, unsigned seed,
+                        const char* what) {
+  const auto d = glsl_differences(models, explorer, seed);
   for (std::size_t i = 0; i < models.size(); ++i) {
-    const double d = max_relative_difference(models[i], dirs, channels_of(models[i], values[i]));
-    EXPECT_LE(d, 1e-6) << models[i].expression();
-    std::printf("[ figures  ] BRDF Explorer shader of '%s' (as C++): max relative difference %g\n",
-                models[i].expression().c_str(), d);
+    EXPECT_LE(d[i], kGlslBound) << models[i].expression() << (explorer ? " --explorer" : "");
+    std::printf("[ figures  ] %s%s of '%s' (as C++): max relative difference %g\n", what,
+                explorer ? ", BRDF Explorer shader" : "", models[i].expression().c_str(), d[i]);
   }
 }
 
-TEST(ExportGlsl, PlainFunctionHasFloatLiteralsOnly) {
-  for (const auto& m : every_component_models())
-    if (alta::model::has_glsl_translation(m.terms()[0].factors.back().component->info().name))
-      expect_float_literals_only(alta::model::export_glsl(m));
+// Every registered component, plus models that reach the parts the
+// initial values leave at 0 or 1: disney's metallic, subsurface, sheen and
+// clearcoat lobes and anisotropy; its roughness clamp; sgd's shadowing, in
+// its clamps and past exp's overflow for lambda > 0 and lambda = 0.
+std::vector<Model> every_component_and_branch_models() {
+  std::vector<Model> models = every_component_models();
+  {
+    Model m = Model::parse("disney", 3);
+    m.parameter("baseColor").values = {0.8, 0.5, 0.2};
+    m.parameter("metallic").values = {0.3};
+    m.parameter("subsurface").values = {0.4};
+    m.parameter("specular").values = {0.6};
+    m.parameter("roughness").values = {0.35};
+    m.parameter("anisotropic").values = {0.6};
+    m.parameter("sheen").values = {0.7};
+    m.parameter("clearcoat").values = {0.8};
+    m.parameter("clearcoatGloss").values = {0.4};
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  {
+    Model m = Model::parse("disney", 1);
+    m.parameter("roughness").values = {0.02};  // alpha 4e-4: both clamped to 0.001
+    m.parameter("clearcoat").values = {1.0};
+    m.parameter("clearcoatGloss").values = {0.0};
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  {
+    Model m = Model::parse("sgd", 3);
+    m.parameter("rhoS").values = {0.2, 0.3, 0.4};
+    m.parameter("alpha").values = {0.1};
+    m.parameter("p").values = {0.8};
+    m.parameter("kap").values = {30.0};
+    m.parameter("f0").values = {0.1};
+    m.parameter("f1").values = {-0.2};
+    m.parameter("c").values = {2.0};  // G1 from 1 down to its clamp at 0
+    m.parameter("k").values = {2.0};
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  for (const double lambda : {2.0, 0.0}) {
+    Model m = Model::parse("sgd", 1);
+    m.parameter("lambda").values = {lambda};
+    // e = 1000 (theta - 0.5): past 88 beyond 0.588 rad, past 700 beyond 1.2.
+    m.parameter("c").values = {1000.0};
+    m.parameter("k").values = {1.0};
+    m.parameter("theta0").values = {0.5};
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  {
+    Model m = Model::parse("ashikhmin-shirley-aniso", 3);
+    m.parameter("nu").values = {5.0};
+    m.parameter("nv").values = {80.0};
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  return models;
+}
+
+TEST(ExportGlsl, EveryRegisteredComponentHasATranslation) {
+  for (const auto* c : alta::model::all_components())
+    EXPECT_TRUE(alta::model::has_glsl_translation(c->info().name)) << c->info().name;
+  EXPECT_FALSE(alta::model::has_glsl_translation("no-such-component"));
+}
+
+TEST(ExportGlsl, ValidatesAndAgreesWithModel) {
+  expect_glsl_agrees({rgb_lambert_beckmann(), rgb_ggx_schlick_smith(), gray_blinn()}, false, 3,
+                     "GLSL export");
+}
+
+TEST(ExportGlsl, EveryComponentValidatesAndAgrees) {
+  expect_glsl_agrees(every_component_and_branch_models(), false, 4, "GLSL export");
+}
+
+TEST(ExportGlsl, EveryComponentExplorerFileCompilesAndAgrees) {
+  expect_glsl_agrees(every_component_and_branch_models(), true, 6, "GLSL export");
+}
+
+// Terms mixing the components translated last with per-channel, shared
+// (some made so against their default) and fixed parameters, and a
+// component used twice.
+std::vector<Model> mixed_models() {
+  std::vector<Model> models;
+  {
+    Model m = Model::parse("disney + retro-blinn*retro-schlick + ashikhmin-shirley*smith-ggx", 3);
+    m.parameter("baseColor").values = {0.7, 0.45, 0.25};
+    m.parameter("metallic").values = {0.2};
+    m.parameter("metallic").fixed = true;
+    m.parameter("sheen").values = {0.5};
+    m.parameter("clearcoat").values = {0.3};
+    m.parameter("retro-blinn.ks").values = {0.05, 0.07, 0.09};
+    m.relayout();
+    m.set_shared("retro-blinn.n", false);
+    m.parameter("retro-blinn.n").values = {8.0, 12.0, 15.0};
+    m.set_shared("retro-schlick.f0", true);
+    m.parameter("retro-schlick.f0").values = {0.3};
+    m.parameter("ashikhmin-shirley.ks").values = {0.3, 0.2, 0.1};
+    m.parameter("ashikhmin-shirley.n").values = {60.0};
+    m.parameter("smith-ggx.alpha").values = {0.2};
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  {
+    Model m = Model::parse(
+        "lambert + sgd + retro-beckmann*schlick + ashikhmin-shirley-aniso*fresnel", 3);
+    m.parameter("kd").values = {0.1, 0.08, 0.05};
+    m.parameter("rhoS").values = {0.2, 0.3, 0.4};
+    m.relayout();
+    m.set_shared("sgd.alpha", false);
+    m.parameter("sgd.alpha").values = {0.04, 0.05, 0.07};
+    m.parameter("sgd.c").values = {0.5};
+    m.parameter("sgd.k").values = {3.0};
+    m.parameter("retro-beckmann.alpha").values = {0.4};
+    m.parameter("schlick.f0").values = {0.2, 0.5, 0.9};
+    m.parameter("nu").values = {10.0};
+    m.parameter("nv").values = {40.0};
+    m.parameter("nv").fixed = true;
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  {
+    Model m = Model::parse("retro-beckmann + retro-beckmann*retro-schlick + disney", 1);
+    m.parameter("retro-beckmann.alpha").values = {0.2};
+    m.parameter("retro-beckmann_2.alpha").values = {0.6};
+    m.parameter("retro-beckmann_2.ks").values = {0.3};
+    m.parameter("anisotropic").values = {0.8};
+    m.relayout();
+    models.push_back(std::move(m));
+  }
+  return models;
+}
+
+TEST(ExportGlsl, MixedModelsValidateAndAgree) {
+  expect_glsl_agrees(mixed_models(), false, 7, "GLSL export");
+  expect_glsl_agrees(mixed_models(), true, 8, "GLSL export");
+}
+
+TEST(ExportGlsl, ExplorerFileHasEveryFreeParameterAndCompiles) {
+  expect_glsl_agrees({rgb_lambert_beckmann(), rgb_ggx_schlick_smith(), gray_blinn()}, true, 5,
+                     "GLSL export");
+}
+
+// A component outside the registry, as a program linking libalta can put
+// in a model (Model::from_terms): the export names it.
+struct UnregisteredLobe : alta::model::ComponentOf<UnregisteredLobe> {
+  static const alta::model::ComponentInfo& info_of() {
+    static const alta::model::ComponentInfo info{
+        "unregistered-lobe",
+        alta::model::ComponentKind::kLobe,
+        {{"ks", 0.5, 0.0, 1.0, true, "scale"}},
+        "ks"};
+    return info;
+  }
+  template <class T>
+  static T evaluate(const T* p, const Geometry&) {
+    return p[0];
+  }
+};
+
+TEST(ExportGlsl, ComponentOutsideTheRegistryIsOneDataError) {
+  static const UnregisteredLobe lobe;
+  alta::model::Parameter ks;
+  ks.name = "ks";
+  ks.values = {0.5};
+  alta::model::ComponentInstance inst;
+  inst.component = &lobe;
+  inst.parameters = {ks};
+  alta::model::Term term;
+  term.factors = {inst};
+  const Model m = Model::from_terms({term}, 3);
+  try {
+    (void)alta::model::export_glsl(m);
+    ADD_FAILURE() << "exported";
+  } catch (const alta::DataError& err) {
+    EXPECT_EQ(std::string(err.what()), "component 'unregistered-lobe' has no GLSL translation");
+  }
 }
 
 }  // namespace

@@ -2,11 +2,17 @@
 // function of its parameters and of the geometry (the same quantities,
 // computed the same way, as Geometry::from_cartesian), and BRDF() summing
 // the terms' products per channel. Each translation follows its
-// component's header line by line; the tests compile this GLSL as C++ and
-// compare it with Model::evaluate.
+// component's header line by line, guards included; the tests compile this
+// GLSL as C++ and compare it with Model::evaluate.
 //
-// GLSL has no erf: smith-beckmann uses Numerical Recipes' erfc (fractional
-// error below 1.2e-7), the one place where the shader is an approximation.
+// Every registered component has a translation. Two places differ from the
+// C++, both because GLSL lacks what it has:
+// - GLSL has no erf: smith-beckmann uses Numerical Recipes' erfc
+//   (fractional error below 1.2e-7), the one approximation in the shader.
+// - sgd's shadowing returns its limit where exp(e) overflows; the C++
+//   tests e > 700 (double), the shader e > 88 (float, whose exp overflows
+//   past 88.7). The two differ only for 0 < lambda < exp(-88) = 6e-39,
+//   which a float cannot hold as a normal number anyway.
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -84,6 +90,32 @@ const std::vector<std::pair<std::string, std::string>>& helpers() {
        "  float a = (1.0 / t) / alpha;\n"
        "  if (!(a < 1.6)) return 1.0;\n"
        "  return (3.535 * a + 2.181 * a * a) / (1.0 + 2.276 * a + 2.577 * a * a);\n"
+       "}\n"},
+      // Schlick's back vector K (common.h's BackVector); the zero vector where
+      // it is undefined, which fails the lobes' K.z > 0 test as !valid does.
+      {"back_vector",
+       "vec3 alta_back_vector(AltaGeometry g) {\n"
+       "  vec3 b = vec3(g.V.x - g.L.x, g.V.y - g.L.y, g.V.z + g.L.z);\n"
+       "  float n = length(b);\n"
+       "  return n > 1.0e-12 ? b / n : vec3(0.0);\n"
+       "}\n"},
+      // disney's clearcoat shadowing, Smith GGX with alpha^2 = 0.0625.
+      {"disney_smith_ggx",
+       "float alta_disney_smith_ggx(float c) {\n"
+       "  float b = c * c;\n"
+       "  return 1.0 / (c + sqrt(0.0625 + b - 0.0625 * b));\n"
+       "}\n"},
+      // See the file comment for the overflow threshold.
+      {"sgd_g1",
+       "float alta_sgd_g1(float theta, float lambda, float c, float k, float theta0) {\n"
+       "  float t = theta - theta0;\n"
+       "  if (!(t > 0.0)) return 1.0;\n"
+       "  float e = c * pow(t, k);\n"
+       "  if (e > 88.0) return lambda > 0.0 ? 0.0 : 1.0;\n"
+       "  float g1 = 1.0 + lambda * (1.0 - exp(e));\n"
+       "  if (g1 < 0.0) return 0.0;\n"
+       "  if (g1 > 1.0) return 1.0;\n"
+       "  return g1;\n"
        "}\n"},
   };
   return h;
@@ -179,6 +211,104 @@ const std::map<std::string, Translation>& translations() {
                             "* g.V.z);\n"
                             "  if (!(d > 0.0)) return 0.0;\n"
                             "  return ks * pow(d, n);\n"};
+    // Ashikhmin-Shirley: its guard also needs v.h > 0, by which it divides.
+    const std::string ashikhmin_shirley =
+        "  if (!(g.cos_i > 0.0 && g.cos_o > 0.0 && g.cos_h > 0.0 && g.v_dot_h > 0.0)) return "
+        "0.0;\n"
+        "  float f = f0 + (1.0 - f0) * alta_schlick_weight(g.v_dot_h);\n"
+        "  float geometry = 1.0 / (8.0 * ALTA_PI * g.v_dot_h * max(g.cos_i, g.cos_o));\n";
+    m["ashikhmin-shirley"] = {{"schlick_weight"},
+                              ashikhmin_shirley +
+                                  "  return ks * (n + 1.0) * pow(g.cos_h, n) * f * geometry;\n"};
+    // At h = n the exponent is 0 / 0 while cos_h^e = 1: the C++ returns the
+    // lobe without the power when hx^2 + hy^2 <= 1e-24, and so does this.
+    m["ashikhmin-shirley-aniso"] = {
+        {"schlick_weight"},
+        ashikhmin_shirley +
+            "  float norm = sqrt((nu + 1.0) * (nv + 1.0));\n"
+            "  float s2 = g.H.x * g.H.x + g.H.y * g.H.y;\n"
+            "  if (!(s2 > 1.0e-24)) return ks * norm * f * geometry;\n"
+            "  float e = nu * (g.H.x * g.H.x / s2) + nv * (g.H.y * g.H.y / s2);\n"
+            "  return ks * norm * pow(g.cos_h, e) * f * geometry;\n"};
+    // disney.h's evaluate, statement for statement (recip(x) as 1.0 / x).
+    m["disney"] = {{"schlick_weight", "disney_smith_ggx"},
+                   "  float nl = g.cos_i;\n"
+                   "  float nv = g.cos_o;\n"
+                   "  float nh = g.cos_h;\n"
+                   "  float lh = g.v_dot_h;\n"
+                   "  if (!(nl > 0.0 && nv > 0.0)) return 0.0;\n"
+                   "  float cdlin = pow(baseColor, 2.2);\n"
+                   "  float cspec0 = (specular * 0.08) * (1.0 - metallic) + cdlin * metallic;\n"
+                   "  float fl = alta_schlick_weight(nl);\n"
+                   "  float fv = alta_schlick_weight(nv);\n"
+                   "  float fd90 = 0.5 + (2.0 * lh * lh) * roughness;\n"
+                   "  float fd = ((1.0 - fl) + fd90 * fl) * ((1.0 - fv) + fd90 * fv);\n"
+                   "  float fss90 = (lh * lh) * roughness;\n"
+                   "  float fss = ((1.0 - fl) + fss90 * fl) * ((1.0 - fv) + fss90 * fv);\n"
+                   "  float ss = 1.25 * (fss * (1.0 / (nl + nv) - 0.5) + 0.5);\n"
+                   "  float aspect = sqrt(1.0 - anisotropic * 0.9);\n"
+                   "  float ax = (roughness * roughness) * (1.0 / aspect);\n"
+                   "  float ay = (roughness * roughness) * aspect;\n"
+                   "  if (ax < 0.001) ax = 0.001;\n"
+                   "  if (ay < 0.001) ay = 0.001;\n"
+                   "  float hx = g.H.x * (1.0 / ax);\n"
+                   "  float hy = g.H.y * (1.0 / ay);\n"
+                   "  float t = hx * hx + hy * hy + nh * nh;\n"
+                   "  float ds = 1.0 / (ALTA_PI * ax * ay * (t * t));\n"
+                   "  float fh = alta_schlick_weight(lh);\n"
+                   "  float fs = cspec0 * (1.0 - fh) + fh;\n"
+                   "  float lx = g.L.x * ax;\n"
+                   "  float ly = g.L.y * ay;\n"
+                   "  float vx = g.V.x * ax;\n"
+                   "  float vy = g.V.y * ay;\n"
+                   "  float gs = (1.0 / (nl + sqrt(lx * lx + ly * ly + nl * nl))) *\n"
+                   "             (1.0 / (nv + sqrt(vx * vx + vy * vy + nv * nv)));\n"
+                   "  float fsheen = fh * sheen;\n"
+                   "  float a = 0.1 * (1.0 - clearcoatGloss) + 0.001 * clearcoatGloss;\n"
+                   "  float dr;\n"
+                   "  if (a >= 1.0) {\n"
+                   "    dr = 1.0 / ALTA_PI;\n"
+                   "  } else {\n"
+                   "    float a2 = a * a;\n"
+                   "    dr = (a2 - 1.0) * (1.0 / (ALTA_PI * log(a2) * (1.0 + (a2 - 1.0) * (nh * "
+                   "nh))));\n"
+                   "  }\n"
+                   "  float fr = 0.04 * (1.0 - fh) + fh;\n"
+                   "  float gr = alta_disney_smith_ggx(nl) * alta_disney_smith_ggx(nv);\n"
+                   "  float diffuse = ((1.0 / ALTA_PI) * cdlin) * (fd * (1.0 - subsurface) + ss "
+                   "* subsurface) + fsheen;\n"
+                   "  return diffuse * (1.0 - metallic) + gs * fs * ds + clearcoat * (0.25 * gr "
+                   "* fr) * dr;\n"};
+    // sgd's parameter c is its shadowing scale: v.h is vh here.
+    m["sgd"] = {{"schlick_weight", "tan2_of_cos", "sgd_g1"},
+                std::string(kLobeGuard) +
+                    "  float vh = g.v_dot_h;\n"
+                    "  float f = f0 - vh * f1 + alta_schlick_weight(vh) * (1.0 - f0);\n"
+                    "  float c2 = g.cos_h * g.cos_h;\n"
+                    "  float x = alpha + alta_tan2_of_cos(g.cos_h) * (1.0 / alpha);\n"
+                    "  float d = kap * exp(-x) * (1.0 / pow(x, p));\n"
+                    "  float shadow = alta_sgd_g1(acos(min(g.cos_i, 1.0)), lambda, c, k, theta0) "
+                    "*\n"
+                    "                 alta_sgd_g1(acos(min(g.cos_o, 1.0)), lambda, c, k, theta0);\n"
+                    "  float geometry = 1.0 / (ALTA_PI * ALTA_PI * c2 * c2 * g.cos_i * g.cos_o);\n"
+                    "  return rhoS * f * d * shadow * geometry;\n"};
+    // The retro lobes are functions of K, not of H: their guard is K's.
+    m["retro-blinn"] = {{"back_vector"},
+                        "  vec3 b = alta_back_vector(g);\n"
+                        "  if (!(b.z > 0.0)) return 0.0;\n"
+                        "  return ks * pow(b.z, n);\n"};
+    m["retro-beckmann"] = {{"back_vector"},
+                           "  vec3 b = alta_back_vector(g);\n"
+                           "  if (!(b.z > 0.0)) return 0.0;\n"
+                           "  float c2 = b.z * b.z;\n"
+                           "  float a2 = alpha * alpha;\n"
+                           "  return ks * exp((c2 - 1.0) / (a2 * c2)) * (1.0 / ((4.0 * ALTA_PI * c2 "
+                           "* c2) * a2));\n"};
+    // L.R with R = V's mirror image; the max() absorbs rounding below -1.
+    m["retro-schlick"] = {{"schlick_weight"},
+                          "  float lr = -g.L.x * g.V.x - g.L.y * g.V.y + g.L.z * g.V.z;\n"
+                          "  float kr = sqrt(max(0.0, 0.5 * (1.0 + lr)));\n"
+                          "  return f0 + (1.0 - f0) * alta_schlick_weight(kr);\n"};
     return m;
   }();
   return t;
@@ -245,11 +375,14 @@ std::string export_glsl(const Model& model, const GlslOptions& options) {
   if (channels != 1 && channels != 3)
     throw DataError("the model has " + std::to_string(channels) +
                     " channels: GLSL export needs 1 (luminance) or 3 (RGB)");
+  // Every registered component has a translation (the tests check it), but
+  // a program linking libalta can build a Model of its own Component with
+  // Model::from_terms.
   for (const auto& term : model.terms())
     for (const auto& inst : term.factors)
       if (!has_glsl_translation(inst.component->info().name))
         throw DataError("component " + in_quotes(inst.component->info().name) +
-                        " has no GLSL translation yet");
+                        " has no GLSL translation");
 
   std::string parameters, constants;
   std::set<std::string> helpers_needed, components_done;
