@@ -49,6 +49,7 @@ _alta() {
     alta-dump) opts="$common --text" ;;
     alta-export-cpp) opts="$common" ;;
     alta-export-glsl) opts="$common --explorer" ;;
+    alta-export-matlab) opts="$common --name" ;;
     *) return 0 ;;
   esac
 
@@ -79,7 +80,7 @@ _alta() {
       mapfile -t COMPREPLY < <(compgen -W "$metrics" -- "${cur,,}")
       return 0
       ;;
-    --tolerance | --algorithm | --multistart)
+    --tolerance | --algorithm | --multistart | --name)
       return 0
       ;;
     --init)
@@ -105,4 +106,4 @@ _alta() {
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-text alta-write-text \
   alta-reparam alta-clip alta-info alta-fit alta-eval alta-compare alta-dump \
-  alta-export-cpp alta-export-glsl
+  alta-export-cpp alta-export-glsl alta-export-matlab

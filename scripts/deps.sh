@@ -4,10 +4,10 @@
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev coinor-libipopt-dev libcgal-dev libflann-dev
+  libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev coinor-libipopt-dev coinor-libclp-dev libcgal-dev libflann-dev
   libopenexr-dev libcapnp-dev capnproto libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 time hyperfine bsdutils groff-base man-db glslang-tools
+  python3 time hyperfine bsdutils groff-base man-db glslang-tools octave
 )
 missing=()
 for p in "${packages[@]}"; do
