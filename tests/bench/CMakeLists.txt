@@ -16,3 +16,10 @@ add_custom_target(bench
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL
   COMMENT "Running the benchmarks (tests/bench/run.sh)")
+
+# rational-ls on ALTA's timed case (np = 100, nq = 50, 68,579 3-D samples).
+add_executable(alta-bench-rational-ls rational_ls.cpp)
+target_link_libraries(alta-bench-rational-ls PRIVATE alta::alta CLI11::CLI11)
+target_compile_options(alta-bench-rational-ls PRIVATE ${ALTA_WARNINGS})
+set_target_properties(alta-bench-rational-ls PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
