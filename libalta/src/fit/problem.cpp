@@ -58,6 +58,7 @@ bool Problem::jacobian_columns(const double* x, std::size_t begin, std::size_t e
   std::vector<J> xj(static_cast<std::size_t>(p_));
   for (int i = 0; i < p_; ++i) xj[static_cast<std::size_t>(i)] = J(x[i], i);
   std::vector<J> f(static_cast<std::size_t>(channels));
+  // Same size for every full block: no reallocation from one to the next.
   cols.resize(p_ + 1,
               static_cast<Eigen::Index>((end - begin) * static_cast<std::size_t>(channels)));
   Eigen::Index col = 0;
@@ -68,7 +69,9 @@ bool Problem::jacobian_columns(const double* x, std::size_t begin, std::size_t e
     const double* y = data_->value(s);
     for (int c = 0; c < channels; ++c, ++col) {
       const J r = residual(metric_, f[static_cast<std::size_t>(c)], y[c], g.cos_i);
-      for (int k = 0; k < p_; ++k) cols(k, col) = r.v[k];
+      // Eigen's packet copy: a loop over k would become a memcpy call per
+      // residual, which costs more than the copy.
+      cols.col(col).head(p_) = r.v.head(p_);
       cols(p_, col) = r.a;
     }
   }
@@ -87,7 +90,10 @@ bool Problem::columns(const double* x, std::size_t begin, std::size_t end,
 
 bool Problem::gram(const double* x, std::size_t begin, std::size_t end,
                    Eigen::MatrixXd& gram) const {
-  Eigen::MatrixXd cols;
+  // A block's columns take (P + 1) x 3 x kBlockSamples doubles, past
+  // malloc's mmap threshold: one buffer per thread, not an mmap and page
+  // faults per block.
+  thread_local Eigen::MatrixXd cols;
   if (!columns(x, begin, end, cols)) return false;
   // One product over the whole block: much faster than a rank-one update
   // per residual.
@@ -99,7 +105,7 @@ bool Problem::gram(const double* x, std::size_t begin, std::size_t end,
 
 bool Problem::gradient(const double* x, std::size_t begin, std::size_t end, double* ss,
                        double* grad) const {
-  Eigen::MatrixXd cols;
+  thread_local Eigen::MatrixXd cols;  // see gram
   if (!columns(x, begin, end, cols)) return false;
   const Eigen::VectorXd g = 2.0 * (cols.topRows(p_) * cols.row(p_).transpose());
   for (int i = 0; i < p_; ++i) grad[i] = g[i];
