@@ -43,6 +43,8 @@ _alta() {
     alta-fit)
       opts="$common -m --model --fitter --metric --max-theta --max-iterations --threads"
       opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
+      opts+=" --np --nq --numerator-degree --denominator-degree --basis --raw-coordinates"
+      opts+=" --dt --dt-relative"
       ;;
     alta-eval) opts="$common --grid --resolution --min --max" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;
@@ -80,7 +82,12 @@ _alta() {
       mapfile -t COMPREPLY < <(compgen -W "$metrics" -- "${cur,,}")
       return 0
       ;;
-    --tolerance | --algorithm | --multistart | --name)
+    --basis)
+      mapfile -t COMPREPLY < <(compgen -W "chebyshev legendre monomial" -- "${cur,,}")
+      return 0
+      ;;
+    --tolerance | --algorithm | --multistart | --name | --np | --nq | --numerator-degree | \
+      --denominator-degree | --dt | --dt-relative)
       return 0
       ;;
     --init)
@@ -88,7 +95,7 @@ _alta() {
       return 0
       ;;
     --fitter)
-      mapfile -t COMPREPLY < <(compgen -W "ceres" -- "${cur,,}")
+      mapfile -t COMPREPLY < <(compgen -W "ceres eigen ipopt nlopt rational-ls" -- "${cur,,}")
       return 0
       ;;
     -m | --model | --max-theta | --max-iterations | --threads | --fix | --shared | --per-channel)

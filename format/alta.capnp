@@ -8,7 +8,7 @@ $Cxx.namespace("alta::wire");
 
 const magic :UInt64 = 0x3141545341544c41;  # the bytes "ALTASTA1", little-endian
 const formatMajor :UInt16 = 1;
-const formatMinor :UInt16 = 0;
+const formatMinor :UInt16 = 1;  # 1.1: Model.rational, FitSummary l2 .. intervalsViolated
 
 struct Frame {
   union {
@@ -98,6 +98,24 @@ struct Model {
   fit @8 :FitSummary;            # empty fitter: not fitted
   history @9 :List(Text);
   metadata @10 :List(Entry);
+  rational @11 :RationalFunction;  # set: the model is this function, and terms is empty
+}
+
+# p_c(t) / q_c(t) per channel c, of the coordinates u of a parametrization,
+# t_k = (2 u_k - (inputMin_k + inputMax_k)) / (inputMax_k - inputMin_k);
+# p_c = sum_i numerator[c * numeratorTerms + i] phi_i(t), q_c likewise with
+# denominator; phi the basis' products of 1-D polynomials, by total degree,
+# then descending lexicographic exponents (alta-models(7)).
+struct RationalFunction {
+  parametrization @0 :Text;      # of u, e.g. "RUSIN_TH_TD_PD", or "UNKNOWN_INPUT"
+  dimIn @1 :UInt32;
+  basis @2 :Text;                # "monomial", "legendre" or "chebyshev"
+  numeratorTerms @3 :UInt32;
+  denominatorTerms @4 :UInt32;
+  inputMin @5 :List(Float64);    # dimIn values
+  inputMax @6 :List(Float64);
+  numerator @7 :List(Float64);   # channels * numeratorTerms, channel-major
+  denominator @8 :List(Float64); # channels * denominatorTerms
 }
 
 struct ModelTerm {
@@ -127,4 +145,10 @@ struct FitSummary {
   finalCost @6 :Float64;
   seconds @7 :Float64;
   samples @8 :UInt64;
+  # The fitted function's errors e = f - y over the samples and channels,
+  # where the fitter measured them (nan: not measured).
+  l2 @9 :Float64 = nan;          # sqrt(mean over samples of sum over channels of e^2)
+  linf @10 :Float64 = nan;       # max |e|
+  intervalsChecked @11 :UInt64;  # sample-channel intervals the fitter checked
+  intervalsViolated @12 :UInt64; # of those, values outside their interval
 }

@@ -210,7 +210,7 @@ python3 - "$SMALL" "$T/in" <<'EOF' || exit 1
 import struct, sys
 b = bytes(open(sys.argv[1], "rb").read())
 m = b.find(b"ALTASTA1")
-assert m > 0 and struct.unpack_from("<HHIH", b, m + 8) == (1, 0, 3, 2), "header layout changed"
+assert m > 0 and struct.unpack_from("<HHIH", b, m + 8) == (1, 1, 3, 2), "header layout changed"
 def patched(name, offset, fmt, value):
     c = bytearray(b)
     struct.pack_into(fmt, c, offset, value)

@@ -22,8 +22,10 @@
 #include <sstream>
 
 #include "alta/error.h"
+#include "alta/io/number_format.h"
 #include "alta/model/export.h"
 #include "alta/model/model.h"
+#include "rational_models.h"
 
 namespace {
 
@@ -506,6 +508,43 @@ TEST(ExportMatlab, NonFiniteValueIsOneDataError) {
     ADD_FAILURE() << "exported";
   } catch (const alta::DataError& e) {
     EXPECT_EQ(std::string(e.what()), "parameter 'blinn.n' is not finite: it cannot be exported");
+  }
+}
+
+TEST(ExportMatlab, RationalModelsAgreeWithModelInOctave) {
+  OCTAVE_OR_SKIP(octave);
+  std::vector<Case> cases;
+  for (auto& m : alta_test::directional_rational_models())
+    cases.push_back({m.expression() + " of " +
+                         std::string(alta::param::name(m.rational()->parametrization)),
+                     m});
+  check_cases(octave, cases, "rational functions");
+}
+
+TEST(ExportMatlab, RationalModelOfUnknownCoordinatesTakesThem) {
+  OCTAVE_OR_SKIP(octave);
+  const Model m = alta_test::rational_model(alta::param::Parametrization::kUnknownInput,
+                                            alta::rational::Basis::kLegendre, 2, 1, 9);
+  ScratchDir dir;
+  alta::model::MatlabOptions options;
+  options.name = "kirby_like";
+  const std::string text = alta::model::export_matlab(m, options);
+  EXPECT_EQ(text.rfind("function rho = kirby_like(U)\n", 0), 0u) << text.substr(0, 80);
+  std::ofstream(dir / "kirby_like.m") << text;
+  const std::vector<double> u{-0.5, 0.0, 0.7, 1.3, 2.0};
+  std::string list;
+  for (double x : u) list += alta::io::format_double(x) + "; ";
+  const std::string command = "'" + octave + "' --norc --no-history --quiet --eval \"addpath('" +
+                              dir.path() + "'); fprintf('%.17g %.17g\\n', kirby_like([" + list +
+                              "])');\" > '" + dir / "out.txt" + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir / "out.txt");
+  std::istringstream in(read_text(dir / "out.txt"));
+  for (double x : u) {
+    double want[2], a, b;
+    m.evaluate(alta::param::Parametrization::kUnknownInput, 1, &x, 1, want);
+    ASSERT_TRUE(in >> a >> b);
+    EXPECT_NEAR(a, want[0], 1e-12 * std::fabs(want[0]));
+    EXPECT_NEAR(b, want[1], 1e-12 * std::fabs(want[1]));
   }
 }
 

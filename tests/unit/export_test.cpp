@@ -16,6 +16,7 @@
 
 #include "alta/error.h"
 #include "alta/model/model.h"
+#include "rational_models.h"
 
 namespace {
 
@@ -278,6 +279,7 @@ inline double log(double a) { return std::log(a); }
 inline double sqrt(double a) { return std::sqrt(a); }
 inline double acos(double a) { return std::acos(a); }
 inline double abs(double a) { return std::fabs(a); }
+inline double atan(double y, double x) { return std::atan2(y, x); }
 }  // namespace glsl
 #define float double
 )";
@@ -714,6 +716,76 @@ TEST(ExportGlsl, ComponentOutsideTheRegistryIsOneDataError) {
     ADD_FAILURE() << "exported";
   } catch (const alta::DataError& err) {
     EXPECT_EQ(std::string(err.what()), "component 'unregistered-lobe' has no GLSL translation");
+  }
+}
+
+// --- rational models -----------------------------------------------------------
+
+TEST(ExportCpp, RationalModelsAgreeWithModel) {
+  const auto models = alta_test::directional_rational_models();
+  const auto dirs = random_directions(300, 11);
+  const auto edges = degenerate_directions();
+  auto all = dirs;
+  all.insert(all.end(), edges.begin(), edges.end());
+  const auto values = run_cpp_exports(models, all);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double d = max_relative_difference(models[i], all, values[i]);
+    EXPECT_LE(d, 1e-12) << models[i].expression() << " of "
+                        << alta::param::name(models[i].rational()->parametrization);
+    std::printf("[ figures  ] C++ export of %s of %s: max relative difference %g\n",
+                models[i].expression().c_str(),
+                std::string(alta::param::name(models[i].rational()->parametrization)).c_str(), d);
+  }
+}
+
+TEST(ExportCpp, RationalModelOfUnknownCoordinatesEvaluatesThem) {
+  const Model m = alta_test::rational_model(alta::param::Parametrization::kUnknownInput,
+                                            alta::rational::Basis::kChebyshev, 2, 2, 5);
+  TempDir dir;
+  write_file(dir.file("m.h"), alta::model::export_cpp(m));
+  const std::vector<std::array<double, 2>> points{{0.1, 0.2}, {-0.4, 1.9}, {2.5, -1.0}};
+  std::string main = "#include <cstdio>\n#include \"m.h\"\nint main() {\n";
+  for (const auto& u : points)
+    main += "  { const double u[2] = {" + number(u[0]) + ", " + number(u[1]) +
+            "}; for (double x : alta_export::evaluate_coordinates(u)) std::printf(\"%.17g \", x); }\n";
+  write_file(dir.file("main.cpp"), main + "  return 0;\n}\n");
+  std::string log;
+  ASSERT_EQ(run("cd '" + dir.file("") + "' && g++ -std=c++17 -Wall -Wextra -Werror -pedantic -O1 " +
+                    "-o prog main.cpp && ./prog > v.txt",
+                dir, &log),
+            0)
+      << log;
+  const auto got = numbers_of(read_file(dir.file("v.txt")));
+  ASSERT_EQ(got.size(), 6u);
+  EXPECT_EQ(alta::model::export_cpp(m).find("brdf("), std::string::npos)
+      << "no directions to take for UNKNOWN_INPUT";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double want[2];
+    m.evaluate(alta::param::Parametrization::kUnknownInput, 2, points[i].data(), 1, want);
+    for (int c = 0; c < 2; ++c) EXPECT_NEAR(got[2 * i + c], want[c], 1e-12 * std::fabs(want[c]));
+  }
+}
+
+TEST(ExportGlsl, RationalModelsValidateAndAgree) {
+  expect_glsl_agrees(alta_test::directional_rational_models(), false, 12, "rational");
+}
+
+TEST(ExportGlsl, RationalModelExplorerFileHasNoParametersAndCompiles) {
+  const auto models = alta_test::directional_rational_models();
+  expect_glsl_agrees({models.front(), models.back()}, true, 13, "rational");
+}
+
+TEST(ExportGlsl, RationalModelOfUnknownCoordinatesIsOneDataError) {
+  const Model m = alta_test::rational_model(alta::param::Parametrization::kUnknownInput,
+                                            alta::rational::Basis::kMonomial, 1, 1, 3);
+  try {
+    alta::model::export_glsl(m);
+    ADD_FAILURE() << "no error";
+  } catch (const alta::DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("1 UNKNOWN_INPUT coordinates, which a shader cannot "
+                                         "compute from L and V"),
+              std::string::npos)
+        << e.what();
   }
 }
 

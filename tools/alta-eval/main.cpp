@@ -20,9 +20,7 @@ class Evaluator : public alta::stream::SampleSink {
   Evaluator(const alta::model::Model& model, alta::stream::SampleSink& next)
       : model_(model), next_(next) {}
   void begin(const alta::stream::Header& h) override {
-    if (!alta::param::is_directional(h.parametrization))
-      throw alta::DataError("the data's parametrization is UNKNOWN_INPUT: a BRDF model needs "
-                            "directions");
+    model_.check_reachable_from(h.parametrization, h.dim_in);
     param_ = h.parametrization;
     alta::stream::Header out = h;
     out.dim_out = model_.channels();
@@ -36,13 +34,8 @@ class Evaluator : public alta::stream::SampleSink {
   }
   void append(const alta::stream::SampleView& v) override {
     const int channels = model_.channels();
-    directions_.resize(v.count * alta::param::kCartesianDim);
     values_.resize(v.count * static_cast<std::size_t>(channels));
-    alta::param::to_cartesian(param_, v.inputs.data(), v.count, directions_.data());
-    for (std::size_t i = 0; i < v.count; ++i) {
-      const auto g = alta::model::Geometry::from_cartesian(directions_.data() + 6 * i);
-      model_.evaluate(g, values_.data() + i * static_cast<std::size_t>(channels));
-    }
+    model_.evaluate(param_, v.dim_in, v.inputs.data(), v.count, values_.data());
     alta::stream::SampleView out{v.count, v.dim_in, channels, v.inputs, values_, {}, {}};
     next_.append(out);
   }
@@ -52,7 +45,7 @@ class Evaluator : public alta::stream::SampleSink {
   const alta::model::Model& model_;
   alta::stream::SampleSink& next_;
   alta::param::Parametrization param_{};
-  std::vector<double> directions_, values_;
+  std::vector<double> values_;
 };
 
 }  // namespace

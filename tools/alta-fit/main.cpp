@@ -10,6 +10,7 @@
 #include "alta/fit/fitter.h"
 #include "alta/io/number_format.h"
 #include "alta/model/model_file.h"
+#include "alta/rational/rational_fit.h"
 
 namespace {
 
@@ -21,7 +22,21 @@ struct Options {
   bool require_convergence = false;
   std::string init;
   alta::fit::FitOptions fit;
+  // --fitter rational-*: p/q of the data's own coordinates.
+  alta::rational::RationalFitOptions rational;
+  std::string basis = "chebyshev";
+  bool raw_coordinates = false;
+  double dt_relative = -1;
 };
+
+// Options that only one family of fitters reads: giving one to the other
+// family is a mistake to report, not to ignore.
+const std::vector<std::string> kAnalyticOnly{"--model", "--algorithm", "--multistart", "--init",
+                                             "--metric", "--max-theta", "--fix", "--shared",
+                                             "--per-channel"};
+const std::vector<std::string> kRationalOnly{"--np", "--nq", "--numerator-degree",
+                                             "--denominator-degree", "--basis",
+                                             "--raw-coordinates", "--dt", "--dt-relative"};
 
 void add_options(CLI::App& app, Options& o) {
   app.add_option("-m,--model", o.model,
@@ -30,6 +45,7 @@ void add_options(CLI::App& app, Options& o) {
       ->type_name("EXPR");
   std::string fitters;
   for (const auto& f : alta::fit::fitter_names()) fitters += (fitters.empty() ? "" : ", ") + f;
+  for (const auto& f : alta::rational::rational_fitter_names()) fitters += ", " + f;
   app.add_option("--fitter", o.fit.fitter, "Fitter: " + fitters + " (default ceres)")
       ->type_name("NAME");
   app.add_option("--algorithm", o.fit.algorithm,
@@ -61,6 +77,72 @@ void add_options(CLI::App& app, Options& o) {
         ->delimiter(',');
   app.add_flag("--require-convergence", o.require_convergence,
                "Exit with status 1 when the fit does not converge");
+  auto& ls = o.rational.least_squares;
+  app.add_option("--np", ls.numerator_terms, "Rational fitters: numerator terms")
+      ->type_name("N");
+  app.add_option("--nq", ls.denominator_terms, "Rational fitters: denominator terms")
+      ->type_name("N");
+  app.add_option("--numerator-degree", ls.numerator_degree,
+                 "Rational fitters: the numerator's total degree, instead of --np")
+      ->type_name("D");
+  app.add_option("--denominator-degree", ls.denominator_degree,
+                 "Rational fitters: the denominator's total degree, instead of --nq")
+      ->type_name("D");
+  app.add_option("--basis", o.basis,
+                 "Rational fitters: polynomial basis, chebyshev (default), legendre, monomial")
+      ->type_name("NAME");
+  app.add_flag("--raw-coordinates", o.raw_coordinates,
+               "Rational fitters: polynomials of the coordinates as they are, not mapped from "
+               "the data's box to [-1, 1]");
+  app.add_option("--dt", o.rational.dt,
+                 "Rational fitters: give every sample the interval value +- DT")
+      ->type_name("DT");
+  app.add_option("--dt-relative", o.dt_relative,
+                 "Rational fitters: give every sample the interval value +- DT |value|")
+      ->type_name("DT");
+}
+
+void finish(alta::cli::Tool& tool, const Options& o, const alta::stream::Header& header,
+            alta::model::Model& model);
+
+void reject_options_of_the_other_family(alta::cli::Tool& tool, bool rational) {
+  for (const auto& flag : rational ? kAnalyticOnly : kRationalOnly)
+    if (tool.app().count(flag))
+      throw alta::UsageError(flag + (rational ? " applies to the analytic fitters, not to "
+                                              : " applies to the rational fitters, not to ") +
+                             tool.app().get_option("--fitter")->as<std::string>());
+}
+
+// --fitter rational-*: the data's coordinates as they are, any
+// parametrization (UNKNOWN_INPUT too).
+void run_rational(alta::cli::Tool& tool, Options& o) {
+  auto& ro = o.rational;
+  ro.fitter = o.fit.fitter;
+  auto& ls = ro.least_squares;
+  ls.basis = alta::rational::parse_basis(o.basis);
+  ls.rescale_inputs = !o.raw_coordinates;
+  if (tool.app().count("--max-iterations")) ls.max_iterations = o.fit.max_iterations;
+  ls.threads = o.fit.threads;
+  for (const char* flag : {"--np", "--nq"})
+    if (tool.app().count(flag) && tool.app().get_option(flag)->as<int>() < 1)
+      throw alta::UsageError(std::string(flag) + " must be at least 1");
+  if (tool.app().count("--dt") && tool.app().count("--dt-relative"))
+    throw alta::UsageError("give --dt or --dt-relative, not both");
+  for (const char* flag : {"--dt", "--dt-relative"})
+    if (tool.app().count(flag) && !(tool.app().get_option(flag)->as<double>() >= 0))
+      throw alta::UsageError(std::string(flag) + " must be a non-negative half-width");
+  if (tool.app().count("--dt-relative")) {
+    ro.dt = o.dt_relative;
+    ro.width = alta::rational::IntervalWidth::kRelative;
+  }
+  ro.validate();
+  alta::rational::RationalData data;
+  if (!data.read(tool.input_stream()))
+    throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+  if (alta::stream::Header next; tool.input_stream().next_dataset(next))
+    tool.warn("the stream holds more than one dataset; only the first is fitted");
+  auto model = alta::rational::fit_rational(data, ro);
+  finish(tool, o, data.header(), model);
 }
 
 // Copies the values of the parameters model shares (by label.name) with
@@ -96,6 +178,9 @@ void start_from(alta::model::Model& model, const alta::model::Model& init,
 }
 
 void run(alta::cli::Tool& tool, Options& o) {
+  const bool rational = alta::rational::is_rational_fitter(o.fit.fitter);
+  reject_options_of_the_other_family(tool, rational);
+  if (rational) return run_rational(tool, o);
   o.fit.metric = alta::fit::parse_metric(o.metric);
   if (tool.app().count("--max-theta")) {
     if (!(o.max_theta_degrees > 0 && o.max_theta_degrees <= 90))
@@ -108,6 +193,9 @@ void run(alta::cli::Tool& tool, Options& o) {
     throw alta::UsageError("--model EXPR is required (or --init MODEL to refit a model)");
   std::optional<alta::model::Model> init;
   if (!o.init.empty()) init = alta::model::read_model(o.init);
+  if (init && init->rational())
+    throw alta::UsageError("the --init model is a rational function; fit one with --fitter " +
+                           alta::rational::rational_fitter_names().front());
   if (o.model.empty()) o.model = init->expression();
   // Say what is wrong with the model before reading any data.
   alta::model::Model::parse(o.model, 1);
@@ -123,7 +211,15 @@ void run(alta::cli::Tool& tool, Options& o) {
   for (const auto& n : o.per_channel) model.set_shared(n, false);
   for (const auto& n : o.fix) model.parameter(n).fixed = true;
   model.relayout();
-  const auto s = alta::fit::fit(model, data, o.fit);
+  alta::fit::fit(model, data, o.fit);
+  finish(tool, o, header, model);
+}
+
+// Records where the model came from, says what the fit did (-v), writes the
+// model, and judges convergence.
+void finish(alta::cli::Tool& tool, const Options& o, const alta::stream::Header& header,
+            alta::model::Model& model) {
+  const auto& s = model.fit_summary();
   model.origin().output_kind = header.output_kind;
   model.origin().units = header.units;
   model.origin().history = header.history;
@@ -134,6 +230,13 @@ void run(alta::cli::Tool& tool, Options& o) {
                alta::io::format_double(s.final_cost) + " in " + std::to_string(s.iterations) +
                " iterations, " + alta::io::format_double(std::round(s.seconds * 1000) / 1000) +
                " s; " + s.termination);
+  if (std::isfinite(s.l2))
+    tool.verbose("L2 " + alta::io::format_double(s.l2) + ", Linf " +
+                 alta::io::format_double(s.linf) +
+                 (s.intervals_checked ? ", " + std::to_string(s.intervals_violated) + " of " +
+                                            std::to_string(s.intervals_checked) +
+                                            " intervals missed"
+                                      : std::string()));
   if (tool.verbosity() > 0) {
     std::vector<double> x(static_cast<std::size_t>(model.free_count()));
     model.get_free(x.data());

@@ -20,6 +20,7 @@
 
 #include "alta/error.h"
 #include "alta/model/export.h"
+#include "model/export_rational.h"
 
 namespace alta::model {
 
@@ -371,6 +372,7 @@ bool has_glsl_translation(const std::string& component_name) {
 }
 
 std::string export_glsl(const Model& model, const GlslOptions& options) {
+  if (model.rational()) return export_rational_glsl(model, options);
   const int channels = model.channels();
   if (channels != 1 && channels != 3)
     throw DataError("the model has " + std::to_string(channels) +

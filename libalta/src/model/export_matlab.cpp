@@ -21,6 +21,7 @@
 #include "alta/error.h"
 #include "alta/io/number_format.h"
 #include "alta/model/export.h"
+#include "model/export_rational.h"
 
 namespace alta::model {
 
@@ -460,6 +461,7 @@ void MatlabOptions::validate() const {
 }
 
 std::string export_matlab(const Model& model, const MatlabOptions& options) {
+  if (model.rational()) return export_rational_matlab(model, options);
   options.validate();
   for (const auto& term : model.terms())
     for (const auto& inst : term.factors)

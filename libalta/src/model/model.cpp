@@ -95,7 +95,27 @@ Model Model::from_terms(std::vector<Term> terms, int channels) {
   return m;
 }
 
+Model Model::from_rational(param::Parametrization parametrization,
+                           rational::RationalFunction function) {
+  const int d = param::dimension(parametrization);
+  if (param::is_directional(parametrization) && function.dim_in() != d)
+    throw DataError("a rational function of " + std::to_string(function.dim_in()) +
+                    " coordinates cannot be of " + std::string(param::name(parametrization)) +
+                    ", which has " + std::to_string(d));
+  Model m;
+  m.channels_ = function.channels();
+  m.rational_ = RationalModel{parametrization, std::move(function)};
+  m.relayout();
+  return m;
+}
+
 std::string Model::expression() const {
+  if (rational_) {
+    const auto& f = rational_->function;
+    return "rational(" + std::string(rational::name(f.basis())) + ", np " +
+           std::to_string(f.numerator_terms()) + ", nq " + std::to_string(f.denominator_terms()) +
+           ")";
+  }
   std::string s;
   for (std::size_t t = 0; t < terms_.size(); ++t) {
     if (t) s += " + ";
@@ -234,7 +254,56 @@ void Model::free_bounds(double* lower, double* upper) const {
 }
 
 void Model::evaluate(const Geometry& g, double* out) const {
-  evaluate<double>(current_.data(), g, out);
+  if (!rational_) {
+    evaluate<double>(current_.data(), g, out);
+    return;
+  }
+  double directions[param::kCartesianDim], u[stream::kMaxDimIn];
+  std::copy(g.V, g.V + 3, directions);
+  std::copy(g.L, g.L + 3, directions + 3);
+  param::from_cartesian(rational_->parametrization, directions, 1, u);
+  rational_->function.evaluate(u, out);
+}
+
+void Model::check_reachable_from(param::Parametrization p, int dim_in) const {
+  const auto described = [](param::Parametrization q, int dim) {
+    return std::string(param::name(q)) + " (" + std::to_string(dim) + "-D)";
+  };
+  if (!rational_) {
+    if (!param::is_directional(p))
+      throw DataError("the data's parametrization is UNKNOWN_INPUT: a BRDF model needs "
+                      "directions");
+    return;
+  }
+  const auto own = rational_->parametrization;
+  const int own_dim = rational_->function.dim_in();
+  if (p == own && dim_in == own_dim) return;
+  if (param::is_directional(p) && param::is_directional(own)) return;
+  throw DataError("the model is a rational function of " + described(own, own_dim) +
+                  " coordinates, which the data's " + described(p, dim_in) +
+                  " cannot be converted to");
+}
+
+void Model::evaluate(param::Parametrization p, int dim_in, const double* coords, std::size_t n,
+                     double* out) const {
+  check_reachable_from(p, dim_in);
+  const auto channels = static_cast<std::size_t>(channels_);
+  if (rational_ && p == rational_->parametrization) {
+    rational_->function.evaluate(coords, n, out);
+    return;
+  }
+  std::vector<double> directions(n * param::kCartesianDim);
+  param::to_cartesian(p, coords, n, directions.data());
+  if (rational_) {
+    const auto own_dim = static_cast<std::size_t>(rational_->function.dim_in());
+    std::vector<double> u(n * own_dim);
+    param::from_cartesian(rational_->parametrization, directions.data(), n, u.data());
+    rational_->function.evaluate(u.data(), n, out);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    evaluate(Geometry::from_cartesian(directions.data() + param::kCartesianDim * i),
+             out + i * channels);
 }
 
 }  // namespace alta::model

@@ -55,6 +55,29 @@ void to_wire(const Model& m, alta::wire::Model::Builder out) {
       }
     }
   }
+  if (const RationalModel* r = m.rational()) {
+    const auto& f = r->function;
+    auto wr = out.initRational();
+    wr.setParametrization(std::string(param::name(r->parametrization)));
+    wr.setDimIn(static_cast<std::uint32_t>(f.dim_in()));
+    wr.setBasis(std::string(rational::name(f.basis())));
+    wr.setNumeratorTerms(static_cast<std::uint32_t>(f.numerator_terms()));
+    wr.setDenominatorTerms(static_cast<std::uint32_t>(f.denominator_terms()));
+    const auto put = [](auto list, const auto& values) {
+      unsigned i = 0;
+      for (double v : values) list.set(i++, v);
+    };
+    put(wr.initInputMin(static_cast<unsigned>(f.dim_in())), f.input_min());
+    put(wr.initInputMax(static_cast<unsigned>(f.dim_in())), f.input_max());
+    auto num = wr.initNumerator(static_cast<unsigned>(f.channels() * f.numerator_terms()));
+    auto den = wr.initDenominator(static_cast<unsigned>(f.channels() * f.denominator_terms()));
+    for (int c = 0; c < f.channels(); ++c) {
+      unsigned i = static_cast<unsigned>(c * f.numerator_terms());
+      for (double v : f.numerator(c)) num.set(i++, v);
+      i = static_cast<unsigned>(c * f.denominator_terms());
+      for (double v : f.denominator(c)) den.set(i++, v);
+    }
+  }
   const auto& s = m.fit_summary();
   auto fs = out.initFit();
   fs.setFitter(s.fitter);
@@ -66,6 +89,10 @@ void to_wire(const Model& m, alta::wire::Model::Builder out) {
   fs.setFinalCost(s.final_cost);
   fs.setSeconds(s.seconds);
   fs.setSamples(s.samples);
+  fs.setL2(s.l2);
+  fs.setLinf(s.linf);
+  fs.setIntervalsChecked(s.intervals_checked);
+  fs.setIntervalsViolated(s.intervals_violated);
   auto hist = out.initHistory(static_cast<unsigned>(m.origin().history.size()));
   for (unsigned i = 0; i < hist.size(); ++i) hist.set(i, m.origin().history[i]);
   auto md = out.initMetadata(static_cast<unsigned>(m.origin().metadata.size()));
@@ -75,6 +102,10 @@ void to_wire(const Model& m, alta::wire::Model::Builder out) {
   }
 }
 
+Model with_origin(Model m, alta::wire::Model::Reader in);
+Model rational_from_wire(alta::wire::RationalFunction::Reader in, int channels,
+                         const std::string& where);
+
 Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
   if (in.getFormatMajor() > alta::wire::FORMAT_MAJOR)
     throw DataError(where + " holds a model in format " + std::to_string(in.getFormatMajor()) +
@@ -83,6 +114,11 @@ Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
   if (channels < 1 || channels > stream::kMaxDimOut)
     throw DataError(where + ": a model needs 1 to " + std::to_string(stream::kMaxDimOut) +
                     " channels, not " + std::to_string(in.getChannels()));
+  if (in.hasRational()) {
+    if (in.getTerms().size() != 0)
+      throw DataError(where + ": a model is either terms or a rational function, not both");
+    return with_origin(rational_from_wire(in.getRational(), channels, where), in);
+  }
   std::vector<Term> terms;
   for (auto wt : in.getTerms()) {
     Term term;
@@ -133,7 +169,10 @@ Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
     terms.push_back(std::move(term));
   }
   if (terms.empty()) throw DataError(where + ": the model has no terms");
-  Model m = Model::from_terms(std::move(terms), channels);
+  return with_origin(Model::from_terms(std::move(terms), channels), in);
+}
+
+Model with_origin(Model m, alta::wire::Model::Reader in) {
   m.origin().output_kind = wire_io::from_wire(in.getOutputKind());
   m.origin().units = wire_io::from_wire(in.getUnits());
   for (auto h : in.getHistory()) m.origin().history.push_back(wire_io::text(h));
@@ -150,7 +189,66 @@ Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
   s.final_cost = fs.getFinalCost();
   s.seconds = fs.getSeconds();
   s.samples = fs.getSamples();
+  s.l2 = fs.getL2();
+  s.linf = fs.getLinf();
+  s.intervals_checked = fs.getIntervalsChecked();
+  s.intervals_violated = fs.getIntervalsViolated();
   return m;
+}
+
+Model rational_from_wire(alta::wire::RationalFunction::Reader in, int channels,
+                         const std::string& where) {
+  const std::string pname = wire_io::text(in.getParametrization());
+  const auto p = param::parse_parametrization(pname);
+  if (!p)
+    throw DataError(where + ": the rational function's parametrization " + in_quotes(pname) +
+                    " is unknown; see alta-reparam --list");
+  const std::string bname = wire_io::text(in.getBasis());
+  rational::Basis basis;
+  try {
+    basis = rational::parse_basis(bname);
+  } catch (const Error& e) {
+    throw DataError(where + ": " + e.what());
+  }
+  const auto list = [](capnp::List<double>::Reader l) {
+    std::vector<double> v;
+    v.reserve(l.size());
+    for (double x : l) v.push_back(x);
+    return v;
+  };
+  const int dim = static_cast<int>(in.getDimIn());
+  const int np = static_cast<int>(in.getNumeratorTerms());
+  const int nq = static_cast<int>(in.getDenominatorTerms());
+  if (dim < 1 || dim > stream::kMaxDimIn)
+    throw DataError(where + ": the rational function needs 1 to " +
+                    std::to_string(stream::kMaxDimIn) + " coordinates (dimIn), not " +
+                    std::to_string(in.getDimIn()));
+  const auto expect = [&](const char* field, std::size_t got, std::size_t want) {
+    if (got != want)
+      throw DataError(where + ": the rational function's " + field + " has " +
+                      std::to_string(got) + " values, not " + std::to_string(want));
+  };
+  expect("inputMin", in.getInputMin().size(), static_cast<std::size_t>(dim));
+  expect("inputMax", in.getInputMax().size(), static_cast<std::size_t>(dim));
+  expect("numerator", in.getNumerator().size(), static_cast<std::size_t>(channels) * static_cast<std::size_t>(np));
+  expect("denominator", in.getDenominator().size(), static_cast<std::size_t>(channels) * static_cast<std::size_t>(nq));
+  rational::RationalFunction f;
+  try {
+    f = rational::RationalFunction(basis, dim, channels, np, nq, list(in.getInputMin()),
+                                   list(in.getInputMax()));
+  } catch (const Error& e) {
+    throw DataError(where + ": " + e.what());
+  }
+  const auto num = list(in.getNumerator()), den = list(in.getDenominator());
+  for (double v : num)
+    if (!std::isfinite(v)) throw DataError(where + ": a numerator coefficient is not finite");
+  for (double v : den)
+    if (!std::isfinite(v)) throw DataError(where + ": a denominator coefficient is not finite");
+  for (int c = 0; c < channels; ++c) {
+    std::copy_n(num.begin() + c * np, np, f.numerator(c).begin());
+    std::copy_n(den.begin() + c * nq, nq, f.denominator(c).begin());
+  }
+  return Model::from_rational(*p, std::move(f));
 }
 
 }  // namespace

@@ -329,8 +329,11 @@ void LeastSquaresOptions::validate() const {
   auto check_size = [](int terms, int degree, const char* what) {
     if (terms < 0) throw UsageError(std::string("--") + what + " must be at least 1");
     if (terms == 0 && degree < 0)
-      throw UsageError(std::string("the ") + (what[0] == 'n' ? "numerator" : "denominator") +
-                       " needs a number of terms (--" + what + ") or a degree, at least 1 term");
+      throw UsageError(std::string("the ") +
+                       (std::string_view(what) == "np" ? "numerator" : "denominator") +
+                       " needs a size: give --" + what + " N (terms) or --" +
+                       (std::string_view(what) == "np" ? "numerator" : "denominator") +
+                       "-degree D");
     if (terms > kMaxTerms)
       throw UsageError(std::string("--") + what + " must be at most " +
                        std::to_string(kMaxTerms));

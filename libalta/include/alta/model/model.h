@@ -11,7 +11,9 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <new>
+#include <optional>
 #include <type_traits>
 #include <cstdint>
 #include <string>
@@ -20,6 +22,8 @@
 #include "alta/error.h"
 #include "alta/model/component.h"
 #include "alta/model/geometry.h"
+#include "alta/param/parametrization.h"
+#include "alta/rational/rational_function.h"
 #include "alta/stream/header.h"
 
 namespace alta::model {
@@ -54,7 +58,24 @@ struct FitSummary {
   double final_cost = 0;
   double seconds = 0;
   std::uint64_t samples = 0;
+  // The fitted function's errors over the samples and channels, where the
+  // fitter measured them (NaN: not measured): sqrt(mean over samples of the
+  // sum over channels of e^2), and max |e|.
+  double l2 = std::numeric_limits<double>::quiet_NaN();
+  double linf = std::numeric_limits<double>::quiet_NaN();
+  // Sample-channel intervals the fitter checked, and of those how many the
+  // function's value misses.
+  std::uint64_t intervals_checked = 0;
+  std::uint64_t intervals_violated = 0;
   bool empty() const { return fitter.empty(); }
+};
+
+// A model that is a rational function of the coordinates of a
+// parametrization (alta-fit --fitter rational-*), instead of a sum of
+// analytic terms.
+struct RationalModel {
+  param::Parametrization parametrization = param::Parametrization::kUnknownInput;
+  rational::RationalFunction function;
 };
 
 // Where a model's values live and where it came from.
@@ -72,9 +93,19 @@ class Model {
   // without exactly one lobe.
   static Model parse(const std::string& expression, int channels);
 
+  // A rational model: function of coordinates in parametrization. Throws
+  // DataError when the function's dimension is not the parametrization's.
+  static Model from_rational(param::Parametrization parametrization,
+                             rational::RationalFunction function);
+
+  // "lambert + beckmann"; for a rational model "rational(chebyshev, np 4,
+  // nq 4)", which Model::parse does not read.
   std::string expression() const;
   int channels() const { return channels_; }
+  // Empty for a rational model.
   const std::vector<Term>& terms() const { return terms_; }
+  // The rational function, or nullptr for a model of analytic terms.
+  const RationalModel* rational() const { return rational_ ? &*rational_ : nullptr; }
 
   // The parameter "label.name" ("beckmann.alpha"), or "name" when only one
   // component has it. Throws UsageError naming the choices otherwise.
@@ -99,6 +130,17 @@ class Model {
   void evaluate(const T* x, const Geometry& g, T* out) const;
   // Every channel at g, with the parameters' current values.
   void evaluate(const Geometry& g, double* out) const;
+  // Every channel at n samples whose coordinates (n * dimension) are in
+  // parametrization p, sample-major into out (n * channels()): analytic
+  // models convert them to directions; a rational model takes them as they
+  // are when p is its own parametrization, and converts them through
+  // directions otherwise. Throws DataError when the model cannot be
+  // reached from p (directions from UNKNOWN_INPUT, or another
+  // non-directional space than the model's).
+  void evaluate(param::Parametrization p, int dim_in, const double* coords, std::size_t n,
+                double* out) const;
+  // Throws the DataError evaluate(p, ...) would, before any sample.
+  void check_reachable_from(param::Parametrization p, int dim_in) const;
 
   ModelOrigin& origin() { return origin_; }
   const ModelOrigin& origin() const { return origin_; }
@@ -126,6 +168,7 @@ class Model {
 
   int channels_ = 1;
   std::vector<Term> terms_;
+  std::optional<RationalModel> rational_;
   FitSummary fit_;
   ModelOrigin origin_;
   std::vector<FreeSlot> free_slots_;

@@ -87,6 +87,11 @@ class BasisFunctions {
     return {exponents_.data() + static_cast<std::size_t>(j) * dim_, static_cast<std::size_t>(dim_)};
   }
   int degree(int j) const;
+  // How evaluate() builds term j >= 1: term parent(j) times the 1-D
+  // function of degree factor_degree(j) of coordinate factor_coordinate(j).
+  int parent(int j) const { return parent_[static_cast<std::size_t>(j)]; }
+  int factor_coordinate(int j) const { return factor_[static_cast<std::size_t>(j)] / (max_degree_ + 1); }
+  int factor_degree(int j) const { return factor_[static_cast<std::size_t>(j)] % (max_degree_ + 1); }
 
   // Doubles of workspace evaluate() needs: the 1-D tables.
   std::size_t workspace_size() const { return static_cast<std::size_t>(dim_) * (max_degree_ + 1); }

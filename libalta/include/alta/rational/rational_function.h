@@ -63,6 +63,10 @@ class RationalFunction {
   // p uses the first numerator_terms() of them, q the first
   // denominator_terms().
   const BasisFunctions& basis_functions() const { return functions_; }
+  // The box's centre and 2 / width per coordinate: t = (u - centre) *
+  // inverse_half_width.
+  const std::vector<double>& center() const { return center_; }
+  const std::vector<double>& inverse_half_width() const { return inverse_half_width_; }
   // t of coordinates u, both dim_in() long.
   void to_unit_box(const double* u, double* t) const {
     for (int k = 0; k < dim_in_; ++k) t[k] = (u[k] - center_[k]) * inverse_half_width_[k];

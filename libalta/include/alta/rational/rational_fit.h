@@ -1,0 +1,45 @@
+// The rational fitters behind alta-fit --fitter rational-*: data in, a
+// model (model.h's rational kind) out, with what the fit did in its
+// FitSummary (fitter, sizes in the termination text, L2, Linf, intervals
+// checked and violated, time).
+//
+//   RationalFitOptions options;
+//   options.fitter = "rational-ls";
+//   options.least_squares.numerator_terms = 4;
+//   options.least_squares.denominator_terms = 4;
+//   model::Model m = fit_rational(data, options);
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "alta/model/model.h"
+#include "alta/rational/least_squares.h"
+#include "alta/rational/rational_data.h"
+
+namespace alta::rational {
+
+struct RationalFitOptions {
+  std::string fitter = "rational-ls";
+  // Basis, sizes (terms or total degrees), iterations, threads: every
+  // rational fitter reads these.
+  LeastSquaresOptions least_squares;
+  // With dt >= 0, every sample's interval is made from its value with this
+  // half-width (--dt, --dt-relative), replacing the data's own.
+  double dt = -1;
+  IntervalWidth width = IntervalWidth::kAbsolute;
+
+  // Throws UsageError naming the first bad setting (an unknown fitter
+  // among them).
+  void validate() const;
+};
+
+// The rational fitters, by name.
+std::vector<std::string> rational_fitter_names();
+bool is_rational_fitter(const std::string& name);
+
+// Fits data (which it may give intervals, see RationalFitOptions::dt).
+// Throws UsageError for bad options, DataError for data they cannot fit.
+model::Model fit_rational(RationalData& data, const RationalFitOptions& options);
+
+}  // namespace alta::rational
