@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -278,6 +279,29 @@ TEST(RationalLeastSquares, RejectsBadOptionsAndData) {
   stream::Header h = unknown_input(1, 1);
   h.confidence = stream::Confidence::kAsymmetric;
   EXPECT_THROW(RationalData::from_samples(h, b), DataError);
+}
+
+// Every rational with nq denominator terms includes the polynomials of np
+// terms (q = 1), so its least-squares fit is at least as good as theirs. A
+// reweighted start with a pole between the samples used to end worse (the
+// gold-metallic-paint slice at np = nq = 20: L2 0.96 against 0.095 at
+// np = nq = 10); the refinement now also starts from the polynomial fit.
+TEST(RationalLeastSquares, NoWorseThanThePolynomialOfItsNumerator) {
+  stream::SampleCollector collector;
+  io::read_alta_data(test::test_data("gold-metallic-paint.alta"), collector);
+  auto& d = collector.datasets().at(0);
+  const RationalData data = RationalData::from_samples(d.header, d.samples);
+  for (int np : {10, 20, 40}) {
+    LeastSquaresOptions o;
+    o.numerator_terms = np;
+    o.denominator_terms = 1;
+    const double polynomial = fit_least_squares(data, o).summary.rss;
+    o.denominator_terms = 20;
+    const double rational = fit_least_squares(data, o).summary.rss;
+    EXPECT_LE(rational, polynomial * (1 + 1e-9)) << "np " << np;
+    std::printf("[ figures  ] gold-metallic-paint slice, np %d: RSS %g (nq 1), %g (nq 20)\n", np,
+                polynomial, rational);
+  }
 }
 
 }  // namespace

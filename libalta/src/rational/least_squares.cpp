@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <string>
 #include <thread>
@@ -94,10 +95,29 @@ void reweight(NormalEquations& equations, int channel, int max_solves, Point& po
   PointCost at_current;
   Point trial = point;
   bool have_best = false;
+  // The polynomial fit (q = 1), from the numerator's block of the first
+  // system, whose rows are then those of p - y: a start the refinement can
+  // only improve on, where a reweighted solve may have put a pole between
+  // the samples (larger sizes then ended worse than smaller ones).
+  std::optional<Point> polynomial;
+  PointCost polynomial_cost;
   for (int k = 0; k < max_solves; ++k) {
     if (!equations.gram(channel, trial.a.data(), trial.b.data(), Linearization::kLinearized, g,
                         at_current))
       break;
+    if (k == 0 && trial.b.size() > 1) {
+      const auto np = static_cast<Eigen::Index>(trial.a.size());
+      const Eigen::Index n = g.rows() - 1;
+      Eigen::MatrixXd sub(np + 1, np + 1);
+      sub.topLeftCorner(np, np) = g.topLeftCorner(np, np);
+      sub.col(np).head(np) = g.col(n).head(np);
+      sub.row(np).head(np) = g.row(n).head(np);
+      sub(np, np) = g(n, n);
+      const Eigen::VectorXd a = solve_linearized(sub);
+      polynomial = Point(static_cast<int>(trial.a.size()), static_cast<int>(trial.b.size()));
+      for (Eigen::Index i = 0; i < np; ++i) polynomial->a[static_cast<std::size_t>(i)] = a[i];
+      polynomial_cost = equations.cost(channel, polynomial->a.data(), polynomial->b.data());
+    }
     trial.set(solve_linearized(g));
     ++out.reweighting;
     const PointCost c = equations.cost(channel, trial.a.data(), trial.b.data());
@@ -113,6 +133,10 @@ void reweight(NormalEquations& equations, int channel, int max_solves, Point& po
     if (!enough || c.sum == 0) break;
   }
   if (!have_best) cost = equations.cost(channel, point.a.data(), point.b.data());
+  if (polynomial && polynomial_cost.finite() && !(cost.finite() && cost.sum <= polynomial_cost.sum)) {
+    point = *polynomial;
+    cost = polynomial_cost;
+  }
 }
 
 // Stage 3: Levenberg-Marquardt on the true residuals, from `point`.
