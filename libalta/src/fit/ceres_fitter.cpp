@@ -69,6 +69,24 @@ class WholeCost final : public ceres::CostFunction {
   mutable Eigen::MatrixXd cached_r_;
 };
 
+// Hands each iteration to FitOptions::progress, in alta's terms: Ceres'
+// cost is half the sum of squares.
+class ProgressCallback final : public ceres::IterationCallback {
+ public:
+  explicit ProgressCallback(const std::function<void(const FitProgress&)>& report)
+      : report_(report) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    FitProgress p;
+    p.iteration = summary.iteration;
+    p.cost = 2 * summary.cost;
+    report_(p);
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::function<void(const FitProgress&)>& report_;
+};
+
 }  // namespace
 
 model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
@@ -99,6 +117,8 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   so.gradient_tolerance = 1e-14;
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
+  ProgressCallback progress(options.progress);
+  if (options.progress) so.callbacks.push_back(&progress);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &cp, &summary);
   model.set_free(x.data());

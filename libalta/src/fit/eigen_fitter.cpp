@@ -196,9 +196,20 @@ model::FitSummary fit_with_eigen(model::Model& model, const FitData& data,
   if (status == ImproperInputParameters)
     throw Error(ExitCode::kInternal, "eigen's Levenberg-Marquardt refused the problem");
   int iterations = 0;
+  const auto report = [&](double cost) {
+    if (!options.progress) return;
+    FitProgress progress;
+    progress.iteration = iterations;
+    progress.cost = cost;
+    options.progress(progress);
+  };
+  report(s.initial_cost);
   while ((status == NotStarted || status == Running) && iterations < options.max_iterations) {
     status = lm.minimizeOneStep(t);
     ++iterations;
+    // fnorm: the norm of the compressed residual at the current iterate,
+    // whose square is the cost there.
+    report(lm.fnorm * lm.fnorm);
   }
   if (status == NotStarted) status = Running;
 

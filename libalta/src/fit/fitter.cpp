@@ -1,6 +1,7 @@
 #include "alta/fit/fitter.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -110,12 +111,37 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
                     " channels but the data has " + std::to_string(data.channels()));
   if (model.free_count() == 0) throw UsageError("every parameter is fixed: nothing to fit");
   const FitterEntry& fitter = *find_fitter(options.fitter);
+  // The fitters report iterations and costs; which start, and the time
+  // over all starts, are added here.
+  const auto began = std::chrono::steady_clock::now();
+  int start = 0;
+  FitOptions each = options;
+  if (options.progress)
+    each.progress = [&](const FitProgress& from_fitter) {
+      FitProgress p = from_fitter;
+      p.start = start;
+      p.starts = options.multistart;
+      p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      options.progress(p);
+    };
+  const auto fit_from_here = [&](int k) {
+    start = k;
+    model::FitSummary s = fitter.fit(model, data, each);
+    if (each.progress) {
+      FitProgress done;
+      done.iteration = s.iterations;
+      done.cost = s.final_cost;
+      done.done = true;
+      each.progress(done);
+    }
+    return s;
+  };
   const int p = model.free_count();
   std::vector<double> x0(static_cast<std::size_t>(p)), lower(x0.size()), upper(x0.size());
   model.get_free(x0.data());
   model.free_bounds(lower.data(), upper.data());
 
-  model::FitSummary best = fitter.fit(model, data, options);
+  model::FitSummary best = fit_from_here(0);
   if (options.multistart > 1) {
     // The model's start first, then random ones; the lowest final cost
     // wins, and the summary counts the work of every start.
@@ -128,7 +154,7 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
     for (int k = 1; k < options.multistart; ++k) {
       random_start(x0, lower, upper, rng, x.data());
       model.set_free(x.data());
-      const model::FitSummary s = fitter.fit(model, data, options);
+      const model::FitSummary s = fit_from_here(k);
       iterations += s.iterations;
       seconds += s.seconds;
       if (s.final_cost < best.final_cost || std::isnan(best.final_cost)) {

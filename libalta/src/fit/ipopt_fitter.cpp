@@ -39,8 +39,10 @@ using Ipopt::Number;
 
 class LeastSquares final : public Ipopt::TNLP {
  public:
-  LeastSquares(const Problem& problem, int threads, double initial_cost)
+  LeastSquares(const Problem& problem, int threads, double initial_cost,
+               const std::function<void(const FitProgress&)>& progress)
       : problem_(problem),
+        progress_(progress),
         threads_(threads),
         p_(problem.parameters()),
         x_(problem.start()),
@@ -95,6 +97,19 @@ class LeastSquares final : public Ipopt::TNLP {
   bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
     return true;
   }
+  // Ipopt's obj_value is the unscaled cost at the current iterate.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number, Number,
+                             Number, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    if (progress_) {
+      FitProgress p;
+      p.iteration = iter;
+      p.cost = obj_value;
+      progress_(p);
+    }
+    return true;
+  }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -104,6 +119,7 @@ class LeastSquares final : public Ipopt::TNLP {
 
  private:
   const Problem& problem_;
+  const std::function<void(const FitProgress&)>& progress_;
   int threads_, p_;
   std::vector<double> x_;
   std::vector<double> scale_;
@@ -162,7 +178,7 @@ model::FitSummary fit_with_ipopt(model::Model& model, const FitData& data,
   const std::vector<double> x0 = problem.start();
   if (!problem.cost(x0.data(), options.threads, &s.initial_cost)) s.initial_cost = HUGE_VAL;
 
-  Ipopt::SmartPtr<LeastSquares> nlp = new LeastSquares(problem, options.threads, s.initial_cost);
+  Ipopt::SmartPtr<LeastSquares> nlp = new LeastSquares(problem, options.threads, s.initial_cost, options.progress);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto o = app->Options();
   o->SetIntegerValue("print_level", 0);

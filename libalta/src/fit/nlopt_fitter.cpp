@@ -113,7 +113,19 @@ struct Objective {
   std::vector<double> scale;  // d: NLopt's y = d x
   long evaluations = 0;
   std::vector<double> x;  // scratch
+  const std::function<void(const FitProgress&)>* progress = nullptr;
+  double lowest = HUGE_VAL;  // the lowest cost evaluated, for progress
 };
+
+// One report per evaluation: what NLopt counts.
+void report(Objective& o, double f) {
+  if (!*o.progress) return;
+  o.lowest = std::min(o.lowest, f);
+  FitProgress p;
+  p.iteration = static_cast<int>(o.evaluations);
+  p.cost = o.lowest;
+  (*o.progress)(p);
+}
 
 double objective(unsigned n, const double* y, double* grad, void* data) {
   auto& o = *static_cast<Objective*>(data);
@@ -125,11 +137,13 @@ double objective(unsigned n, const double* y, double* grad, void* data) {
   if (ok) {
     if (grad)
       for (unsigned i = 0; i < n; ++i) grad[i] /= o.scale[i];
+    report(o, f);
     return f;
   }
   // A point where the model is not finite: worse than any other, which
   // sends line searches and simplexes back.
   if (grad) std::fill(grad, grad + n, 0.0);
+  report(o, HUGE_VAL);
   return HUGE_VAL;
 }
 
@@ -184,7 +198,8 @@ model::FitSummary fit_with_nlopt(model::Model& model, const FitData& data,
   if (!problem.cost(x.data(), options.threads, &s.initial_cost)) s.initial_cost = HUGE_VAL;
 
   Objective o{&problem, options.threads, problem.jacobi_scale(x.data(), options.threads), 0,
-              std::vector<double>(x.size())};
+              std::vector<double>(x.size()), &options.progress};
+  report(o, s.initial_cost);  // evaluation 0: the start
   Opt opt(nlopt_create(algorithm, static_cast<unsigned>(p)));
   if (!opt) throw Error(ExitCode::kInternal, "nlopt could not create " + algorithm_name);
   configure(opt.get(), problem, o.scale, options.max_iterations);

@@ -8,6 +8,7 @@
 // in the model) what it did: metric, costs, iterations, time, termination.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,23 @@ enum class Metric {
   kRelative,  // sum of ((f - y) / y)^2 over samples with y > 0
   kLog,       // sum of (ln(1 + f cos_i) - ln(1 + y cos_i))^2, as Low et al. 2012
   kCosine,    // sum of ((f - y) cos_i)^2 below max_theta, as Ngan et al. 2005
+};
+
+// Where a fit is, for a progress display: passed to FitOptions::progress.
+struct FitProgress {
+  int start = 0;   // which start of --multistart: 0 the model's own, then 1, 2, ...
+  int starts = 1;  // FitOptions::multistart
+  // The fitter's iteration within this start: 0 at the starting point;
+  // for nlopt, which has no common notion of an iteration, its evaluation
+  // count (as FitSummary::iterations).
+  int iteration = 0;
+  // The metric's sum of squares at the current iterate (nlopt: the lowest
+  // evaluated so far), as FitSummary's costs.
+  double cost = 0;
+  double seconds = 0;  // since fit() began, over every start
+  // The start's last report, after the fitter returned: iteration and cost
+  // are then its summary's iterations and final cost.
+  bool done = false;
 };
 
 struct FitOptions {
@@ -39,6 +57,11 @@ struct FitOptions {
   int max_iterations = 200;
   int threads = 2;
   bool verbose = false;
+  // Called by every fitter once per iteration (nlopt: per evaluation), from
+  // the thread that called fit(), and once more at the end of each start
+  // (done). Cheap fitters make many calls: a display throttles itself. It
+  // must not throw. Empty: no reports.
+  std::function<void(const FitProgress&)> progress;
 
   // Throws UsageError naming the first bad setting.
   void validate() const;
