@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <kj/exception.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -87,9 +89,11 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   }
   try {
     body();
+    clear_progress();
     finish_output();
     return 0;
   } catch (const Error& e) {
+    clear_progress();
     // A negative answer (a comparison over tolerance) is a result, not a
     // failure: its output stands, and its message is no error.
     if (e.code() == ExitCode::kNegativeAnswer) {
@@ -101,14 +105,17 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
     std::cerr << name_ << ": error: " << e.what() << '\n';
     return static_cast<int>(e.code());
   } catch (const std::bad_alloc&) {
+    clear_progress();
     discard_output();
     std::cerr << name_ << ": error: out of memory\n";
     return static_cast<int>(ExitCode::kInternal);
   } catch (const kj::Exception& e) {
+    clear_progress();
     discard_output();
     std::cerr << name_ << ": error: internal error: " << e.getDescription().cStr() << '\n';
     return static_cast<int>(ExitCode::kInternal);
   } catch (const std::exception& e) {
+    clear_progress();
     discard_output();
     std::cerr << name_ << ": error: internal error: " << e.what() << '\n';
     return static_cast<int>(ExitCode::kInternal);
@@ -173,11 +180,44 @@ std::unique_ptr<stream::SampleSink> Tool::with_history(stream::SampleSink& next)
 
 
 void Tool::verbose(const std::string& message) const {
-  if (verbosity_ > 0) std::cerr << name_ << ": " << message << '\n';
+  if (verbosity_ == 0) return;
+  clear_progress();
+  std::cerr << name_ << ": " << message << '\n';
 }
 
 void Tool::warn(const std::string& message) const {
-  if (!quiet_) std::cerr << name_ << ": warning: " << message << '\n';
+  if (quiet_) return;
+  clear_progress();
+  std::cerr << name_ << ": warning: " << message << '\n';
+}
+
+bool Tool::progress_wanted() const {
+  if (quiet_ || !::isatty(2)) return false;
+  const char* term = std::getenv("TERM");
+  return !(term && std::strcmp(term, "dumb") == 0);
+}
+
+bool Tool::progress_due() const {
+  return !progress_shown_ ||
+         std::chrono::steady_clock::now() - progress_drawn_ >= std::chrono::milliseconds(100);
+}
+
+void Tool::progress(const std::string& text) const {
+  std::string line = name_ + ": " + text;
+  // A line longer than the terminal would wrap, and \r would then redraw
+  // only its last row.
+  struct winsize ws {};
+  if (::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 && line.size() >= ws.ws_col)
+    line.resize(ws.ws_col - 1u);
+  std::cerr << '\r' << line << "\033[K" << std::flush;
+  progress_shown_ = true;
+  progress_drawn_ = std::chrono::steady_clock::now();
+}
+
+void Tool::clear_progress() const {
+  if (!progress_shown_) return;
+  std::cerr << "\r\033[K" << std::flush;
+  progress_shown_ = false;
 }
 
 void Tool::finish_output() {

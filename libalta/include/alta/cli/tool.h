@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -85,6 +86,19 @@ class Tool {
   // "alta-x: warning: message" on stderr, unless -q.
   void warn(const std::string& message) const;
 
+  // A progress line: "alta-x: text" on stderr, redrawn in place, for long
+  // work. Only where it can be redrawn: progress_wanted() says whether
+  // stderr is a terminal (not TERM=dumb) and there is no -q; a tool asks it
+  // before showing any. The line is cleared before any other message
+  // (verbose, warn, an error) and when the tool ends; cut to the
+  // terminal's width so that it never wraps.
+  bool progress_wanted() const;
+  // Whether a redraw is due: ten a second at most, so that a caller need
+  // not build the text for every step of its work.
+  bool progress_due() const;
+  void progress(const std::string& text) const;
+  void clear_progress() const;
+
  private:
   void finish_output();
   void discard_output();
@@ -99,6 +113,8 @@ class Tool {
   int output_fd_ = -1;
   int verbosity_ = 0;
   bool quiet_ = false;
+  mutable bool progress_shown_ = false;
+  mutable std::chrono::steady_clock::time_point progress_drawn_{};
   std::string command_line_;
   std::unique_ptr<stream::StreamReader> reader_;
   std::unique_ptr<stream::StreamWriter> writer_;
