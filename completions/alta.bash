@@ -43,6 +43,7 @@ _alta() {
     alta-fit)
       opts="$common -m --model --fitter --metric --max-theta --max-iterations --threads"
       opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
+      opts+=" --no-progress"
       ;;
     alta-eval) opts="$common --grid --resolution --min --max" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;

@@ -1,6 +1,7 @@
 // alta-fit: fit an analytic model to a stream of BRDF samples.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <numbers>
 #include <tuple>
@@ -19,6 +20,7 @@ struct Options {
   double max_theta_degrees = -1;
   std::vector<std::string> fix, shared, per_channel;
   bool require_convergence = false;
+  bool no_progress = false;
   std::string init;
   alta::fit::FitOptions fit;
 };
@@ -61,6 +63,25 @@ void add_options(CLI::App& app, Options& o) {
         ->delimiter(',');
   app.add_flag("--require-convergence", o.require_convergence,
                "Exit with status 1 when the fit does not converge");
+  app.add_flag("--no-progress", o.no_progress,
+               "Show no progress line (shown on stderr while fitting when it is a terminal)");
+}
+
+// "start 2/4, iteration 12, cost 0.0352, 1.2 s", redrawn at most ten times a
+// second and whenever a start begins.
+std::function<void(const alta::fit::FitProgress&)> progress_line(const alta::cli::Tool& tool) {
+  return [&tool, start = -1](const alta::fit::FitProgress& p) mutable {
+    if (p.start == start && !tool.progress_due()) return;
+    start = p.start;
+    char line[160];
+    if (p.starts > 1)
+      std::snprintf(line, sizeof line, "start %d/%d, iteration %d, cost %.3g, %.1f s",
+                    p.start + 1, p.starts, p.iteration, p.cost, p.seconds);
+    else
+      std::snprintf(line, sizeof line, "iteration %d, cost %.3g, %.1f s", p.iteration, p.cost,
+                    p.seconds);
+    tool.progress(line);
+  };
 }
 
 // Copies the values of the parameters model shares (by label.name) with
@@ -123,7 +144,9 @@ void run(alta::cli::Tool& tool, Options& o) {
   for (const auto& n : o.per_channel) model.set_shared(n, false);
   for (const auto& n : o.fix) model.parameter(n).fixed = true;
   model.relayout();
+  if (!o.no_progress && tool.progress_wanted()) o.fit.progress = progress_line(tool);
   const auto s = alta::fit::fit(model, data, o.fit);
+  tool.clear_progress();
   model.origin().output_kind = header.output_kind;
   model.origin().units = header.units;
   model.origin().history = header.history;
