@@ -47,7 +47,10 @@ const std::vector<std::pair<std::string, std::string>>& helpers() {
        "  float r = (c * gpc - 1.0) / (c * gmc + 1.0);\n"
        "  return 0.5 * (gmc * gmc) / (gpc * gpc) * (1.0 + r * r);\n"
        "}\n"},
-      {"tan2_of_cos", "float alta_tan2_of_cos(float c) { return (1.0 - c * c) / (c * c); }\n"},
+      {"tan2_h",
+       "float alta_tan2_h(AltaGeometry g) {\n"
+       "  return (g.H.x * g.H.x + g.H.y * g.H.y) / (g.H.z * g.H.z);\n"
+       "}\n"},
       {"tan_of_cos",
        "float alta_tan_of_cos(float c) {\n"
        "  float s2 = 1.0 - c * c;\n"
@@ -127,11 +130,11 @@ const std::map<std::string, Translation>& translations() {
   static const std::map<std::string, Translation> t = [] {
     std::map<std::string, Translation> m;
     m["lambert"] = {{}, "  return kd * (1.0 / ALTA_PI);\n"};
-    m["beckmann"] = {{},
+    m["beckmann"] = {{"tan2_h"},
                      "  if (!(g.cos_h > 0.0)) return 0.0;\n"
                      "  float c2 = g.cos_h * g.cos_h;\n"
                      "  float a2 = alpha * alpha;\n"
-                     "  return ks * exp((c2 - 1.0) / (a2 * c2)) / ((4.0 * ALTA_PI * c2 * c2) * a2);\n"};
+                     "  return ks * exp(-alta_tan2_h(g) / a2) / ((4.0 * ALTA_PI * c2 * c2) * a2);\n"};
     m["blinn"] = {{},
                   "  if (!(g.cos_h > 0.0)) return 0.0;\n"
                   "  return ks * pow(g.cos_h, n);\n"};
@@ -178,24 +181,24 @@ const std::map<std::string, Translation>& translations() {
                       ward_e +
                           "  float norm = 4.0 * ALTA_PI * (g.cos_i * g.cos_o);\n"
                           "  return ks * exp(-e) / (norm * alpha_x * alpha_y);\n"};
-    m["ward-iso"] = {{"tan2_of_cos"},
+    m["ward-iso"] = {{"tan2_h"},
                      std::string(kLobeGuard) +
                          "  float a2 = alpha * alpha;\n"
                          "  float norm = 4.0 * ALTA_PI * sqrt(g.cos_i * g.cos_o);\n"
-                         "  return ks * exp(-alta_tan2_of_cos(g.cos_h) / a2) / (norm * a2);\n"};
-    m["ward-duer-iso"] = {{"tan2_of_cos"},
+                         "  return ks * exp(-alta_tan2_h(g) / a2) / (norm * a2);\n"};
+    m["ward-duer-iso"] = {{"tan2_h"},
                           std::string(kLobeGuard) +
                               "  float a2 = alpha * alpha;\n"
                               "  float norm = 4.0 * ALTA_PI * (g.cos_i * g.cos_o);\n"
-                              "  return ks * exp(-alta_tan2_of_cos(g.cos_h) / a2) / (norm * a2);\n"};
-    m["cook-torrance"] = {{"schlick_weight", "tan2_of_cos", "v_cavity"},
+                              "  return ks * exp(-alta_tan2_h(g) / a2) / (norm * a2);\n"};
+    m["cook-torrance"] = {{"schlick_weight", "tan2_h", "v_cavity"},
                           std::string(kLobeGuard) +
                               "  float c2 = g.cos_h * g.cos_h;\n"
                               "  float m2 = m * m;\n"
                               "  float f = f0 + (1.0 - f0) * alta_schlick_weight(g.v_dot_h);\n"
                               "  float geometry = alta_cavity(g) / (ALTA_PI * ALTA_PI * c2 * c2 "
                               "* g.cos_i * g.cos_o);\n"
-                              "  return ks * f * exp(-alta_tan2_of_cos(g.cos_h) / m2) * (geometry "
+                              "  return ks * f * exp(-alta_tan2_h(g) / m2) * (geometry "
                               "/ m2);\n"};
     m["abc"] = {{"fresnel_dielectric", "v_cavity"},
                 std::string(kLobeGuard) +
@@ -280,12 +283,12 @@ const std::map<std::string, Translation>& translations() {
                    "  return diffuse * (1.0 - metallic) + gs * fs * ds + clearcoat * (0.25 * gr "
                    "* fr) * dr;\n"};
     // sgd's parameter c is its shadowing scale: v.h is vh here.
-    m["sgd"] = {{"schlick_weight", "tan2_of_cos", "sgd_g1"},
+    m["sgd"] = {{"schlick_weight", "tan2_h", "sgd_g1"},
                 std::string(kLobeGuard) +
                     "  float vh = g.v_dot_h;\n"
                     "  float f = f0 - vh * f1 + alta_schlick_weight(vh) * (1.0 - f0);\n"
                     "  float c2 = g.cos_h * g.cos_h;\n"
-                    "  float x = alpha + alta_tan2_of_cos(g.cos_h) * (1.0 / alpha);\n"
+                    "  float x = alpha + alta_tan2_h(g) * (1.0 / alpha);\n"
                     "  float d = kap * exp(-x) * (1.0 / pow(x, p));\n"
                     "  float shadow = alta_sgd_g1(acos(min(g.cos_i, 1.0)), lambda, c, k, theta0) "
                     "*\n"

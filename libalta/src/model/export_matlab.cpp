@@ -87,9 +87,10 @@ const std::vector<std::pair<std::string, std::string>>& matlab_helpers() {
        "  r = (c .* gpc - 1) .* (1 ./ (c .* gmc + 1));\n"
        "  F = 0.5 .* (gmc .* gmc) .* (1 ./ (gpc .* gpc)) .* (1 + r .* r);\n"
        "end\n"},
-      {"alta_tan2_of_cos",
-       "function t2 = alta_tan2_of_cos(c)\n"
-       "  t2 = (1 - c .* c) ./ (c .* c);\n"
+      {"alta_tan2_h",
+       "function t2 = alta_tan2_h(g)\n"
+       "  % tan^2 th_h from the half vector's components: no cancellation near the normal.\n"
+       "  t2 = (g.Hx .* g.Hx + g.Hy .* g.Hy) ./ (g.Hz .* g.Hz);\n"
        "end\n"},
       {"alta_tan_of_cos",
        "function t = alta_tan_of_cos(c)\n"
@@ -188,11 +189,12 @@ const std::map<std::string, MatlabTranslation>& matlab_translations() {
     m["lambert"] = {{},
                     "  r = zeros(size(g.cos_i));\n"
                     "  r(:) = kd .* (1 / pi);\n"};
-    m["beckmann"] = {rows, guarded("g.cos_h > 0") +
-                               "  c2 = g.cos_h .* g.cos_h;\n"
-                               "  a2 = alpha .* alpha;\n"
-                               "  r(ok) = ks .* exp((c2 - 1) ./ (a2 .* c2)) .* (1 ./ ((4 .* pi .* c2 "
-                               ".* c2) .* a2));\n"};
+    m["beckmann"] = {{"alta_rows", "alta_tan2_h"},
+                     guarded("g.cos_h > 0") +
+                         "  c2 = g.cos_h .* g.cos_h;\n"
+                         "  a2 = alpha .* alpha;\n"
+                         "  r(ok) = ks .* exp(-alta_tan2_h(g) ./ a2) .* (1 ./ ((4 .* pi .* c2 "
+                         ".* c2) .* a2));\n"};
     m["blinn"] = {rows, guarded("g.cos_h > 0") + "  r(ok) = ks .* g.cos_h .^ n;\n"};
     m["blinn-phong-normalized"] = {
         rows, guarded("g.cos_h > 0") +
@@ -219,13 +221,13 @@ const std::map<std::string, MatlabTranslation>& matlab_translations() {
     m["ward"] = {rows, ward_e + "  nrm = 4 .* pi .* sqrt(g.cos_i .* g.cos_o);\n" + ward_r};
     m["ward-duer"] = {rows, ward_e + "  nrm = 4 .* pi .* (g.cos_i .* g.cos_o);\n" + ward_r};
     const std::string ward_iso_r =
-        "  r(ok) = ks .* exp(-alta_tan2_of_cos(g.cos_h) ./ a2) .* (1 ./ (nrm .* a2));\n";
-    m["ward-iso"] = {{"alta_rows", "alta_tan2_of_cos"},
+        "  r(ok) = ks .* exp(-alta_tan2_h(g) ./ a2) .* (1 ./ (nrm .* a2));\n";
+    m["ward-iso"] = {{"alta_rows", "alta_tan2_h"},
                      guarded(kLobe) +
                          "  a2 = alpha .* alpha;\n"
                          "  nrm = 4 .* pi .* sqrt(g.cos_i .* g.cos_o);\n" +
                          ward_iso_r};
-    m["ward-duer-iso"] = {{"alta_rows", "alta_tan2_of_cos"},
+    m["ward-duer-iso"] = {{"alta_rows", "alta_tan2_h"},
                           guarded(kLobe) +
                               "  a2 = alpha .* alpha;\n"
                               "  nrm = 4 .* pi .* (g.cos_i .* g.cos_o);\n" +
@@ -242,13 +244,13 @@ const std::map<std::string, MatlabTranslation>& matlab_translations() {
                                 "  r(ok) = ks .* (1 ./ ((4 .* pi .* g.cos_i .* g.cos_o) .* alpha_x "
                                 ".* alpha_y .* (t .* t)));\n"};
     m["cook-torrance"] = {
-        {"alta_rows", "alta_clamp01", "alta_schlick_weight", "alta_tan2_of_cos", "alta_cavity"},
+        {"alta_rows", "alta_clamp01", "alta_schlick_weight", "alta_tan2_h", "alta_cavity"},
         guarded(kLobe) +
             "  c2 = g.cos_h .* g.cos_h;\n"
             "  m2 = m .* m;\n"
             "  f = f0 + (1 - f0) .* alta_schlick_weight(g.v_dot_h);\n"
             "  geometry = alta_cavity(g) ./ (pi .* pi .* c2 .* c2 .* g.cos_i .* g.cos_o);\n"
-            "  r(ok) = ks .* f .* exp(-alta_tan2_of_cos(g.cos_h) ./ m2) .* (geometry .* (1 ./ "
+            "  r(ok) = ks .* f .* exp(-alta_tan2_h(g) ./ m2) .* (geometry .* (1 ./ "
             "m2));\n"};
     m["abc"] = {{"alta_rows", "alta_pow", "alta_sqrt", "alta_fresnel_dielectric", "alta_cavity"},
                 guarded(kLobe) +
@@ -256,12 +258,12 @@ const std::map<std::string, MatlabTranslation>& matlab_translations() {
                     "  geometry = alta_cavity(g) ./ (pi .* g.cos_i .* g.cos_o);\n"
                     "  r(ok) = alta_fresnel_dielectric(ior, g.v_dot_h) .* d .* geometry;\n"};
     m["sgd"] = {{"alta_rows", "alta_pow", "alta_clamp01", "alta_schlick_weight",
-                 "alta_tan2_of_cos", "alta_sgd_g1"},
+                 "alta_tan2_h", "alta_sgd_g1"},
                 guarded(kLobe) +
                     "  vh = g.v_dot_h;\n"
                     "  f = f0 - vh .* f1 + alta_schlick_weight(vh) .* (1 - f0);\n"
                     "  c2 = g.cos_h .* g.cos_h;\n"
-                    "  x = alpha + alta_tan2_of_cos(g.cos_h) .* (1 ./ alpha);\n"
+                    "  x = alpha + alta_tan2_h(g) .* (1 ./ alpha);\n"
                     "  d = kap .* exp(-x) .* (1 ./ alta_pow(x, p));\n"
                     "  shadow = alta_sgd_g1(acos(min(g.cos_i, 1)), lambda, c, k, theta0) .* "
                     "alta_sgd_g1(acos(min(g.cos_o, 1)), lambda, c, k, theta0);\n"

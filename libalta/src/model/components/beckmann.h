@@ -2,7 +2,9 @@
 // ALTA's fits read back as they were:
 //   ks * exp((cos^2 th - 1) / (alpha^2 cos^2 th)) / (4 pi alpha^2 cos^4 th).
 // It is the Beckmann distribution divided by 4, without the 1 / (cos_i
-// cos_o), shadowing or Fresnel factors of a microfacet model.
+// cos_o), shadowing or Fresnel factors of a microfacet model. The exponent
+// (cos^2 th - 1) / cos^2 th is -tan^2 th_h, computed from the half vector
+// (tan2_h) so that it keeps its precision next to the normal.
 #pragma once
 
 #include "model/components/common.h"
@@ -26,7 +28,7 @@ struct Beckmann : ComponentOf<Beckmann> {
     const double c2 = g.cos_h * g.cos_h;
     if (!(g.cos_h > 0)) return T(0.0);
     const T a2 = p[1] * p[1];
-    return p[0] * exp((c2 - 1.0) / (a2 * c2)) * detail::recip((4.0 * detail::kPi * c2 * c2) * a2);
+    return p[0] * exp(-detail::tan2_h(g) / a2) * detail::recip((4.0 * detail::kPi * c2 * c2) * a2);
   }
 };
 

@@ -58,8 +58,15 @@ inline T fresnel_dielectric(const T& eta, double c) {
   return 0.5 * sqr(gmc) * recip(sqr(gpc)) * (1.0 + r * r);
 }
 
-// tan^2 of the angle between a unit vector of cosine c and the normal.
-inline double tan2_of_cos(double c) { return (1.0 - c * c) / (c * c); }
+// tan^2 th_h from the half vector's components, (hx^2 + hy^2) / hz^2.
+// (1 - cos^2 th_h) / cos^2 th_h would cancel next to the normal: rounding
+// cos th_h by one ulp changes 1 - cos^2 by 2^-52 absolute, a relative error
+// of 2^-52 / sin^2 th_h, which a sharp lobe (tan^2 th_h / alpha^2 in an
+// exponent) turns into 1e-9 and more. hx and hy keep their relative
+// precision however small they are.
+inline double tan2_h(const Geometry& g) {
+  return (g.H[0] * g.H[0] + g.H[1] * g.H[1]) / (g.H[2] * g.H[2]);
+}
 
 // Schlick's back vector of Belcour et al. 2014 (ALTA's COS_TK, SCHLICK_VK):
 // the bisector of V and the mirror image of L about the normal,

@@ -44,7 +44,7 @@ struct CookTorrance : ComponentOf<CookTorrance> {
     const T f = p[1] + (1.0 - p[1]) * detail::schlick_weight(g.v_dot_h);
     const double geometry =
         detail::v_cavity(g) / (detail::kPi * detail::kPi * c2 * c2 * g.cos_i * g.cos_o);
-    return p[0] * f * exp(-detail::tan2_of_cos(g.cos_h) / m2) * (geometry * detail::recip(m2));
+    return p[0] * f * exp(-detail::tan2_h(g) / m2) * (geometry * detail::recip(m2));
   }
 };
 

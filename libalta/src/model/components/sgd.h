@@ -64,7 +64,7 @@ struct Sgd : ComponentOf<Sgd> {
     const double c = g.v_dot_h;
     const T f = p[4] - c * p[5] + detail::schlick_weight(c) * (1.0 - p[4]);
     const double c2 = g.cos_h * g.cos_h;
-    const T x = p[1] + detail::tan2_of_cos(g.cos_h) * detail::recip(p[1]);
+    const T x = p[1] + detail::tan2_h(g) * detail::recip(p[1]);
     const T d = p[3] * exp(-x) * detail::recip(pow(x, p[2]));
     const T shadow = detail::sgd_g1(std::acos(std::min(g.cos_i, 1.0)), p[6], p[7], p[8], p[9]) *
                      detail::sgd_g1(std::acos(std::min(g.cos_o, 1.0)), p[6], p[7], p[8], p[9]);

@@ -37,7 +37,7 @@ inline T ward_iso_lobe(const T& ks, const T& a, const Geometry& g) {
   if (!(ci > 0 && co > 0 && g.cos_h > 0)) return T(0.0);
   const T a2 = a * a;
   const double norm = 4.0 * kPi * (kNorm == WardNorm::kWard ? std::sqrt(ci * co) : ci * co);
-  return ks * exp(-tan2_of_cos(g.cos_h) / a2) * recip(norm * a2);
+  return ks * exp(-tan2_h(g) / a2) * recip(norm * a2);
 }
 }  // namespace detail
 
