@@ -99,8 +99,7 @@ class LeastSquares final : public Ipopt::TNLP {
   }
   // Ipopt's obj_value is the unscaled cost at the current iterate.
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number, Number,
-                             Number, Number, Number, Number, Number, Index,
-                             const Ipopt::IpoptData*,
+                             Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     if (progress_) {
       FitProgress p;
@@ -178,7 +177,8 @@ model::FitSummary fit_with_ipopt(model::Model& model, const FitData& data,
   const std::vector<double> x0 = problem.start();
   if (!problem.cost(x0.data(), options.threads, &s.initial_cost)) s.initial_cost = HUGE_VAL;
 
-  Ipopt::SmartPtr<LeastSquares> nlp = new LeastSquares(problem, options.threads, s.initial_cost, options.progress);
+  Ipopt::SmartPtr<LeastSquares> nlp =
+      new LeastSquares(problem, options.threads, s.initial_cost, options.progress);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto o = app->Options();
   o->SetIntegerValue("print_level", 0);

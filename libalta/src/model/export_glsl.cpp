@@ -130,11 +130,12 @@ const std::map<std::string, Translation>& translations() {
   static const std::map<std::string, Translation> t = [] {
     std::map<std::string, Translation> m;
     m["lambert"] = {{}, "  return kd * (1.0 / ALTA_PI);\n"};
-    m["beckmann"] = {{"tan2_h"},
-                     "  if (!(g.cos_h > 0.0)) return 0.0;\n"
-                     "  float c2 = g.cos_h * g.cos_h;\n"
-                     "  float a2 = alpha * alpha;\n"
-                     "  return ks * exp(-alta_tan2_h(g) / a2) / ((4.0 * ALTA_PI * c2 * c2) * a2);\n"};
+    m["beckmann"] = {
+        {"tan2_h"},
+        "  if (!(g.cos_h > 0.0)) return 0.0;\n"
+        "  float c2 = g.cos_h * g.cos_h;\n"
+        "  float a2 = alpha * alpha;\n"
+        "  return ks * exp(-alta_tan2_h(g) / a2) / ((4.0 * ALTA_PI * c2 * c2) * a2);\n"};
     m["blinn"] = {{},
                   "  if (!(g.cos_h > 0.0)) return 0.0;\n"
                   "  return ks * pow(g.cos_h, n);\n"};
