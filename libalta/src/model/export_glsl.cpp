@@ -145,8 +145,9 @@ const std::map<std::string, Translation>& translations() {
     m["ggx"] = {{},
                 std::string(kLobeGuard) +
                     "  float c2 = g.cos_h * g.cos_h;\n"
+                    "  float s2 = g.H.x * g.H.x + g.H.y * g.H.y;\n"
                     "  float a2 = alpha * alpha;\n"
-                    "  float t = c2 * (a2 - 1.0) + 1.0;\n"
+                    "  float t = c2 * a2 + s2;\n"
                     "  return ks * a2 / ((4.0 * ALTA_PI * g.cos_i * g.cos_o) * (t * t));\n"};
     m["ggx-aniso"] = {{},
                       std::string(kLobeGuard) +
@@ -306,8 +307,8 @@ const std::map<std::string, Translation>& translations() {
                            "  if (!(b.z > 0.0)) return 0.0;\n"
                            "  float c2 = b.z * b.z;\n"
                            "  float a2 = alpha * alpha;\n"
-                           "  return ks * exp((c2 - 1.0) / (a2 * c2)) * (1.0 / ((4.0 * ALTA_PI * c2 "
-                           "* c2) * a2));\n"};
+                           "  float t2 = (b.x * b.x + b.y * b.y) / c2;\n"
+                           "  return ks * exp(-t2 / a2) * (1.0 / ((4.0 * ALTA_PI * c2 * c2) * a2));\n"};
     // L.R with R = V's mirror image; the max() absorbs rounding below -1.
     m["retro-schlick"] = {{"schlick_weight"},
                           "  float lr = -g.L.x * g.V.x - g.L.y * g.V.y + g.L.z * g.V.z;\n"

@@ -161,16 +161,20 @@ const std::vector<std::pair<std::string, std::string>>& matlab_helpers() {
        "  G1(ok) = v;\n"
        "end\n"},
       {"alta_back_z",
-       "function kz = alta_back_z(g)\n"
-       "  % The z of Schlick's back vector normalize(V.x - L.x, V.y - L.y, V.z + L.z);\n"
-       "  % 0 where it is undefined.\n"
+       "function [kz, kxy2] = alta_back_z(g)\n"
+       "  % The z of Schlick's back vector normalize(V.x - L.x, V.y - L.y, V.z + L.z),\n"
+       "  % and kx^2 + ky^2; 0 where it is undefined.\n"
        "  x = g.Vx - g.Lx;\n"
        "  y = g.Vy - g.Ly;\n"
        "  z = g.Vz + g.Lz;\n"
        "  n = sqrt(x .* x + y .* y + z .* z);\n"
        "  kz = zeros(size(n));\n"
+       "  kxy2 = zeros(size(n));\n"
        "  ok = n > 1e-12;\n"
        "  kz(ok) = z(ok) ./ n(ok);\n"
+       "  kx = x(ok) ./ n(ok);\n"
+       "  ky = y(ok) ./ n(ok);\n"
+       "  kxy2(ok) = kx .* kx + ky .* ky;\n"
        "end\n"},
   };
   return h;
@@ -234,8 +238,9 @@ const std::map<std::string, MatlabTranslation>& matlab_translations() {
                               ward_iso_r};
     m["ggx"] = {rows, guarded(kLobe) +
                           "  c2 = g.cos_h .* g.cos_h;\n"
+                          "  s2 = g.Hx .* g.Hx + g.Hy .* g.Hy;\n"
                           "  a2 = alpha .* alpha;\n"
-                          "  t = c2 .* (a2 - 1) + 1;\n"
+                          "  t = c2 .* a2 + s2;\n"
                           "  r(ok) = ks .* a2 .* (1 ./ ((4 .* pi .* g.cos_i .* g.cos_o) .* (t .* "
                           "t)));\n"};
     m["ggx-aniso"] = {rows, guarded(kLobe) +
@@ -349,11 +354,11 @@ const std::map<std::string, MatlabTranslation>& matlab_translations() {
                         "  r(ok) = ks .* kz(ok) .^ n;\n"};
     m["retro-beckmann"] = {{"alta_back_z"},
                            "  r = zeros(size(g.cos_i));\n"
-                           "  kz = alta_back_z(g);\n"
+                           "  [kz, kxy2] = alta_back_z(g);\n"
                            "  ok = kz > 0;\n"
                            "  c2 = kz(ok) .* kz(ok);\n"
                            "  a2 = alpha .* alpha;\n"
-                           "  r(ok) = ks .* exp((c2 - 1) ./ (a2 .* c2)) .* (1 ./ ((4 .* pi .* c2 "
+                           "  r(ok) = ks .* exp(-(kxy2(ok) ./ c2) ./ a2) .* (1 ./ ((4 .* pi .* c2 "
                            ".* c2) .* a2));\n"};
     m["retro-schlick"] = {{"alta_clamp01", "alta_schlick_weight"},
                           "  lr = -g.Lx .* g.Vx - g.Ly .* g.Vy + g.Lz .* g.Vz;\n"

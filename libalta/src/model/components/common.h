@@ -76,6 +76,9 @@ struct BackVector {
   double k[3];
   bool valid;  // false when V is the mirror image of L's opposite
 
+  // tan^2 of K's angle to the normal, from its components (see tan2_h).
+  double tan2() const { return (k[0] * k[0] + k[1] * k[1]) / (k[2] * k[2]); }
+
   static BackVector of(const Geometry& g) {
     BackVector b{};
     const double x = g.V[0] - g.L[0], y = g.V[1] - g.L[1], z = g.V[2] + g.L[2];

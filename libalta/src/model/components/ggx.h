@@ -3,6 +3,9 @@
 // (multiply by factors: 'ggx*schlick*smith-ggx'):
 //   D = alpha^2 / (pi (cos^2 th_h (alpha^2 - 1) + 1)^2),
 //   D = 1 / (pi ax ay (hx^2 / ax^2 + hy^2 / ay^2 + hz^2)^2) (anisotropic).
+// cos^2 th_h (alpha^2 - 1) + 1 is computed as hz^2 alpha^2 + (hx^2 + hy^2),
+// without the cancellation of 1 - cos^2 th_h next to the normal, where a
+// small alpha makes it the whole of the sum's second term.
 #pragma once
 
 #include "model/components/common.h"
@@ -24,8 +27,9 @@ struct Ggx : ComponentOf<Ggx> {
   static T evaluate(const T* p, const Geometry& g) {
     if (!(g.cos_i > 0 && g.cos_o > 0 && g.cos_h > 0)) return T(0.0);
     const double c2 = g.cos_h * g.cos_h;
+    const double s2 = g.H[0] * g.H[0] + g.H[1] * g.H[1];  // sin^2 th_h
     const T a2 = p[1] * p[1];
-    const T t = c2 * (a2 - 1.0) + 1.0;
+    const T t = c2 * a2 + s2;
     return p[0] * a2 * detail::recip((4.0 * detail::kPi * g.cos_i * g.cos_o) * (t * t));
   }
 };

@@ -11,6 +11,9 @@
 //   retro-schlick   f0 + (1 - f0) (1 - K'.R)^5, a factor (nonlinear_fresnel_retroschlick):
 //                   K' = normalize(L + R) and R = (-V.x, -V.y, V.z) V's mirror image, so
 //                   K'.R = sqrt((1 + L.R) / 2), the cosine of half the angle between L and R.
+// retro-beckmann's exponent (K.z^2 - 1) / K.z^2 is -tan^2 of K's angle to the
+// normal, computed from K's components (BackVector::tan2), which keep their
+// precision next to retro-reflection where 1 - K.z^2 cancels.
 #pragma once
 
 #include "model/components/common.h"
@@ -56,7 +59,7 @@ struct RetroBeckmann : ComponentOf<RetroBeckmann> {
     if (!(b.valid && b.k[2] > 0)) return T(0.0);
     const double c2 = b.k[2] * b.k[2];
     const T a2 = p[1] * p[1];
-    return p[0] * exp((c2 - 1.0) / (a2 * c2)) * detail::recip((4.0 * detail::kPi * c2 * c2) * a2);
+    return p[0] * exp(-b.tan2() / a2) * detail::recip((4.0 * detail::kPi * c2 * c2) * a2);
   }
 };
 
