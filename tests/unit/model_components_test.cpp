@@ -823,5 +823,60 @@ TEST(ModelComponentModels, ParseRejectsWhatIsNotAModel) {
   EXPECT_NO_THROW(Model::parse("schlick*ggx", 3));  // factors may come first
 }
 
+// Sharp lobes next to the normal (th_h from 1e-7 to 0.02, alpha = 1e-3,
+// where tan^2 th_h / alpha^2 reaches 400) against their formulas in long
+// double from the same directions. With tan^2 th_h taken as (1 - cos^2) /
+// cos^2 (and ggx's cos^2 (alpha^2 - 1) + 1) they were off by up to 4e-10
+// (ggx 8e-10) there; from the half vector's components, within 1e-13.
+TEST(ModelComponentModels, SharpLobesKeepTheirPrecisionNextToTheNormal) {
+  using ld = long double;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double alpha = 1e-3;
+  for (const char* name : {"beckmann", "ward-iso", "ward-duer-iso", "ggx", "retro-beckmann"}) {
+    const bool retro = name == std::string("retro-beckmann");
+    auto m = Model::parse(name, 1);
+    m.parameter("ks").values = {1.0};
+    m.parameter("alpha").values = {alpha};
+    m.relayout();
+    double worst = 0;
+    for (int i = 0; i < 300; ++i) {
+      // L, and V its mirror image about h (for retro-beckmann, about the
+      // back vector: V's x and y negated).
+      const double th = std::pow(10.0, -7 + 5.3 * u(rng)), ph = 2 * M_PI * u(rng);
+      const double tl = 0.1 + 0.9 * u(rng), pl = 2 * M_PI * u(rng);
+      const double h[3] = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+      double d[6] = {0, 0, 0, std::sin(tl) * std::cos(pl), std::sin(tl) * std::sin(pl),
+                     std::cos(tl)};
+      const double lh = d[3] * h[0] + d[4] * h[1] + d[5] * h[2];
+      for (int k = 0; k < 3; ++k) d[k] = 2 * lh * h[k] - d[3 + k];
+      if (retro) d[0] = -d[0], d[1] = -d[1];
+      if (!(d[2] > 0.05)) continue;
+      double got = 0;
+      m.evaluate(Geometry::from_cartesian(d), &got);
+      // The reference, from the same (double) directions.
+      const ld hx = ld(d[0]) + (retro ? -ld(d[3]) : ld(d[3]));
+      const ld hy = ld(d[1]) + (retro ? -ld(d[4]) : ld(d[4]));
+      const ld hz = ld(d[2]) + ld(d[5]);
+      const ld n2 = hx * hx + hy * hy + hz * hz;
+      const ld c2 = hz * hz / n2, s2 = (hx * hx + hy * hy) / n2, a2 = ld(alpha) * alpha;
+      const ld ci = d[5], co = d[2], pi = std::numbers::pi_v<ld>;
+      ld want = 0;
+      if (name == std::string("ggx")) {
+        const ld t = c2 * a2 + s2;
+        want = a2 / (4 * pi * ci * co * t * t);
+      } else if (name == std::string("ward-iso")) {
+        want = std::exp(-s2 / c2 / a2) / (4 * pi * a2 * std::sqrt(ci * co));
+      } else if (name == std::string("ward-duer-iso")) {
+        want = std::exp(-s2 / c2 / a2) / (4 * pi * a2 * ci * co);
+      } else {
+        want = std::exp(-s2 / c2 / a2) / (4 * pi * a2 * c2 * c2);
+      }
+      worst = std::max(worst, static_cast<double>(std::abs((got - want) / want)));
+    }
+    EXPECT_LT(worst, 1e-12) << name;
+  }
+}
+
 }  // namespace
 }  // namespace alta::model
