@@ -45,6 +45,7 @@ _alta() {
       opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
       opts+=" --np --nq --numerator-degree --denominator-degree --basis --raw-coordinates"
       opts+=" --dt --dt-relative"
+      opts+=" --no-progress"
       ;;
     alta-eval) opts="$common --grid --resolution --min --max" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;

@@ -1,6 +1,7 @@
 // alta-fit: fit an analytic model to a stream of BRDF samples.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <numbers>
 #include <tuple>
@@ -20,6 +21,7 @@ struct Options {
   double max_theta_degrees = -1;
   std::vector<std::string> fix, shared, per_channel;
   bool require_convergence = false;
+  bool no_progress = false;
   std::string init;
   alta::fit::FitOptions fit;
   // --fitter rational-*: p/q of the data's own coordinates.
@@ -100,7 +102,28 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--dt-relative", o.dt_relative,
                  "Rational fitters: give every sample the interval value +- DT |value|")
       ->type_name("DT");
+  app.add_flag("--no-progress", o.no_progress,
+               "Show no progress line (shown on stderr while fitting when it is a terminal)");
 }
+
+
+// "start 2/4, iteration 12, cost 0.0352, 1.2 s", redrawn at most ten times a
+// second and whenever a start begins.
+std::function<void(const alta::fit::FitProgress&)> progress_line(const alta::cli::Tool& tool) {
+  return [&tool, start = -1](const alta::fit::FitProgress& p) mutable {
+    if (p.start == start && !tool.progress_due()) return;
+    start = p.start;
+    char line[160];
+    if (p.starts > 1)
+      std::snprintf(line, sizeof line, "start %d/%d, iteration %d, cost %.3g, %.1f s",
+                    p.start + 1, p.starts, p.iteration, p.cost, p.seconds);
+    else
+      std::snprintf(line, sizeof line, "iteration %d, cost %.3g, %.1f s", p.iteration, p.cost,
+                    p.seconds);
+    tool.progress(line);
+  };
+}
+
 
 void finish(alta::cli::Tool& tool, const Options& o, const alta::stream::Header& header,
             alta::model::Model& model);
@@ -211,7 +234,9 @@ void run(alta::cli::Tool& tool, Options& o) {
   for (const auto& n : o.per_channel) model.set_shared(n, false);
   for (const auto& n : o.fix) model.parameter(n).fixed = true;
   model.relayout();
+  if (!o.no_progress && tool.progress_wanted()) o.fit.progress = progress_line(tool);
   alta::fit::fit(model, data, o.fit);
+  tool.clear_progress();
   finish(tool, o, header, model);
 }
 

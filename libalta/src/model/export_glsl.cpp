@@ -48,7 +48,10 @@ const std::vector<std::pair<std::string, std::string>>& helpers() {
        "  float r = (c * gpc - 1.0) / (c * gmc + 1.0);\n"
        "  return 0.5 * (gmc * gmc) / (gpc * gpc) * (1.0 + r * r);\n"
        "}\n"},
-      {"tan2_of_cos", "float alta_tan2_of_cos(float c) { return (1.0 - c * c) / (c * c); }\n"},
+      {"tan2_h",
+       "float alta_tan2_h(AltaGeometry g) {\n"
+       "  return (g.H.x * g.H.x + g.H.y * g.H.y) / (g.H.z * g.H.z);\n"
+       "}\n"},
       {"tan_of_cos",
        "float alta_tan_of_cos(float c) {\n"
        "  float s2 = 1.0 - c * c;\n"
@@ -128,11 +131,12 @@ const std::map<std::string, Translation>& translations() {
   static const std::map<std::string, Translation> t = [] {
     std::map<std::string, Translation> m;
     m["lambert"] = {{}, "  return kd * (1.0 / ALTA_PI);\n"};
-    m["beckmann"] = {{},
-                     "  if (!(g.cos_h > 0.0)) return 0.0;\n"
-                     "  float c2 = g.cos_h * g.cos_h;\n"
-                     "  float a2 = alpha * alpha;\n"
-                     "  return ks * exp((c2 - 1.0) / (a2 * c2)) / ((4.0 * ALTA_PI * c2 * c2) * a2);\n"};
+    m["beckmann"] = {
+        {"tan2_h"},
+        "  if (!(g.cos_h > 0.0)) return 0.0;\n"
+        "  float c2 = g.cos_h * g.cos_h;\n"
+        "  float a2 = alpha * alpha;\n"
+        "  return ks * exp(-alta_tan2_h(g) / a2) / ((4.0 * ALTA_PI * c2 * c2) * a2);\n"};
     m["blinn"] = {{},
                   "  if (!(g.cos_h > 0.0)) return 0.0;\n"
                   "  return ks * pow(g.cos_h, n);\n"};
@@ -142,8 +146,9 @@ const std::map<std::string, Translation>& translations() {
     m["ggx"] = {{},
                 std::string(kLobeGuard) +
                     "  float c2 = g.cos_h * g.cos_h;\n"
+                    "  float s2 = g.H.x * g.H.x + g.H.y * g.H.y;\n"
                     "  float a2 = alpha * alpha;\n"
-                    "  float t = c2 * (a2 - 1.0) + 1.0;\n"
+                    "  float t = c2 * a2 + s2;\n"
                     "  return ks * a2 / ((4.0 * ALTA_PI * g.cos_i * g.cos_o) * (t * t));\n"};
     m["ggx-aniso"] = {{},
                       std::string(kLobeGuard) +
@@ -179,24 +184,24 @@ const std::map<std::string, Translation>& translations() {
                       ward_e +
                           "  float norm = 4.0 * ALTA_PI * (g.cos_i * g.cos_o);\n"
                           "  return ks * exp(-e) / (norm * alpha_x * alpha_y);\n"};
-    m["ward-iso"] = {{"tan2_of_cos"},
+    m["ward-iso"] = {{"tan2_h"},
                      std::string(kLobeGuard) +
                          "  float a2 = alpha * alpha;\n"
                          "  float norm = 4.0 * ALTA_PI * sqrt(g.cos_i * g.cos_o);\n"
-                         "  return ks * exp(-alta_tan2_of_cos(g.cos_h) / a2) / (norm * a2);\n"};
-    m["ward-duer-iso"] = {{"tan2_of_cos"},
+                         "  return ks * exp(-alta_tan2_h(g) / a2) / (norm * a2);\n"};
+    m["ward-duer-iso"] = {{"tan2_h"},
                           std::string(kLobeGuard) +
                               "  float a2 = alpha * alpha;\n"
                               "  float norm = 4.0 * ALTA_PI * (g.cos_i * g.cos_o);\n"
-                              "  return ks * exp(-alta_tan2_of_cos(g.cos_h) / a2) / (norm * a2);\n"};
-    m["cook-torrance"] = {{"schlick_weight", "tan2_of_cos", "v_cavity"},
+                              "  return ks * exp(-alta_tan2_h(g) / a2) / (norm * a2);\n"};
+    m["cook-torrance"] = {{"schlick_weight", "tan2_h", "v_cavity"},
                           std::string(kLobeGuard) +
                               "  float c2 = g.cos_h * g.cos_h;\n"
                               "  float m2 = m * m;\n"
                               "  float f = f0 + (1.0 - f0) * alta_schlick_weight(g.v_dot_h);\n"
                               "  float geometry = alta_cavity(g) / (ALTA_PI * ALTA_PI * c2 * c2 "
                               "* g.cos_i * g.cos_o);\n"
-                              "  return ks * f * exp(-alta_tan2_of_cos(g.cos_h) / m2) * (geometry "
+                              "  return ks * f * exp(-alta_tan2_h(g) / m2) * (geometry "
                               "/ m2);\n"};
     m["abc"] = {{"fresnel_dielectric", "v_cavity"},
                 std::string(kLobeGuard) +
@@ -281,12 +286,12 @@ const std::map<std::string, Translation>& translations() {
                    "  return diffuse * (1.0 - metallic) + gs * fs * ds + clearcoat * (0.25 * gr "
                    "* fr) * dr;\n"};
     // sgd's parameter c is its shadowing scale: v.h is vh here.
-    m["sgd"] = {{"schlick_weight", "tan2_of_cos", "sgd_g1"},
+    m["sgd"] = {{"schlick_weight", "tan2_h", "sgd_g1"},
                 std::string(kLobeGuard) +
                     "  float vh = g.v_dot_h;\n"
                     "  float f = f0 - vh * f1 + alta_schlick_weight(vh) * (1.0 - f0);\n"
                     "  float c2 = g.cos_h * g.cos_h;\n"
-                    "  float x = alpha + alta_tan2_of_cos(g.cos_h) * (1.0 / alpha);\n"
+                    "  float x = alpha + alta_tan2_h(g) * (1.0 / alpha);\n"
                     "  float d = kap * exp(-x) * (1.0 / pow(x, p));\n"
                     "  float shadow = alta_sgd_g1(acos(min(g.cos_i, 1.0)), lambda, c, k, theta0) "
                     "*\n"
@@ -303,8 +308,8 @@ const std::map<std::string, Translation>& translations() {
                            "  if (!(b.z > 0.0)) return 0.0;\n"
                            "  float c2 = b.z * b.z;\n"
                            "  float a2 = alpha * alpha;\n"
-                           "  return ks * exp((c2 - 1.0) / (a2 * c2)) * (1.0 / ((4.0 * ALTA_PI * c2 "
-                           "* c2) * a2));\n"};
+                           "  float t2 = (b.x * b.x + b.y * b.y) / c2;\n"
+                           "  return ks * exp(-t2 / a2) * (1.0 / ((4.0 * ALTA_PI * c2 * c2) * a2));\n"};
     // L.R with R = V's mirror image; the max() absorbs rounding below -1.
     m["retro-schlick"] = {{"schlick_weight"},
                           "  float lr = -g.L.x * g.V.x - g.L.y * g.V.y + g.L.z * g.V.z;\n"
