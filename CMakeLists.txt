@@ -60,6 +60,14 @@ add_library(alta
   ${ALTA_LIB_SOURCES}
   ${ALTA_SCHEMA_OUT}/format/alta.capnp.c++)
 add_library(alta::alta ALIAS alta)
+# The rational fitters' passes are loops over blocks of samples whose length
+# is known only at run time; GCC 12's -O2 (RelWithDebInfo) vectorizes no
+# loop that needs a remainder, so these files ask for the cost model that
+# does (the same code, 2-wide).
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/libalta/src/rational/basis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/libalta/src/rational/normal_equations.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
 
 # alta-export-cpp embeds the components' own source text in the headers it
 # writes, so that the export computes the very function libalta evaluates:

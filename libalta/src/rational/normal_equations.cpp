@@ -317,7 +317,10 @@ bool NormalEquations::gram_moments(int channel, const double* a, const double* b
     if (piece.count < block_)
       lane.weights.bottomRows(static_cast<Eigen::Index>(block_ - piece.count)).setZero();
     // sums += phi^T weights, each range of terms with the columns that
-    // reach it: a few thin matrix products, every term's values read once.
+    // reach it: a few thin matrix products, every term's values read once,
+    // each entry a dot product of two contiguous runs (lazyProduct: with at
+    // most five columns, a general product spends more time packing its
+    // operands than multiplying them).
     const Eigen::Map<const RowMajor> phi(lane.phi.data(), m.functions.size(),
                                          static_cast<Eigen::Index>(block_));
     for (int c = 0; c < Moments::kCount; ++c) {
@@ -325,7 +328,7 @@ bool NormalEquations::gram_moments(int channel, const double* a, const double* b
       const Eigen::Index begin = c + 1 < Moments::kCount ? m.size[m.moment_of[c + 1]] : 0;
       if (end > begin)
         lane.sums.block(begin, 0, end - begin, c + 1).noalias() +=
-            phi.middleRows(begin, end - begin) * lane.weights.leftCols(c + 1);
+            phi.middleRows(begin, end - begin).lazyProduct(lane.weights.leftCols(c + 1));
     }
   });
   Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(m.functions.size(), Moments::kCount);
