@@ -27,6 +27,9 @@ find_package(OpenEXR REQUIRED CONFIG)
 # Debian's coinor-libipopt-dev ships a pkg-config file, no CMake config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# coinor-libclp-dev likewise: CLP, the interval fitters' double-precision
+# QP and LP solver.
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 set(ALTA_WARNINGS -Wall -Wextra -Werror)
 # GCC 12 at -O3 reports overlapping or null memcpy arguments inside
@@ -93,7 +96,8 @@ target_compile_definitions(alta PRIVATE
   ALTA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(alta
   PUBLIC Eigen3::Eigen CLI11::CLI11 Ceres::ceres
-  PRIVATE CapnProto::capnp CapnProto::capnp-json CapnProto::kj NLopt::nlopt PkgConfig::IPOPT)
+  PRIVATE CapnProto::capnp CapnProto::capnp-json CapnProto::kj NLopt::nlopt PkgConfig::IPOPT
+          PkgConfig::CLP CGAL::CGAL)
 target_compile_options(alta PRIVATE ${ALTA_WARNINGS})
 set_target_properties(alta PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

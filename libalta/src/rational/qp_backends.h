@@ -1,0 +1,12 @@
+// The QP backends behind solve_qp (qp.h), which has checked the sizes.
+#pragma once
+
+#include "alta/rational/qp.h"
+
+namespace alta::rational {
+
+QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp);
+QpSolution solve_qp_clp(const QuadraticProgram& qp);
+QpSolution solve_qp_cgal(const QuadraticProgram& qp);
+
+}  // namespace alta::rational
