@@ -336,8 +336,7 @@ TEST(RationalParallel, Kirby2FindsTheSmallestInterpolatingSize) {
     }
   }
   EXPECT_EQ(at_total, total - 1);
-  EXPECT_NE(s.termination.find("N = " + std::to_string(total)), std::string::npos)
-      << s.termination;
+  EXPECT_NE(s.termination.find("N = " + std::to_string(total)), std::string::npos) << s.termination;
 }
 
 TEST(RationalParallel, TheSameAnswerWithOneThreadOrTwo) {
@@ -372,8 +371,7 @@ TEST(RationalParallel, SaysClearlyWhenNoAllowedSizeInterpolates) {
   EXPECT_FALSE(r.summary.interpolates);
   EXPECT_TRUE(r.summary.infeasible) << r.summary.termination;
   EXPECT_EQ(r.attempts.size(), 1u + 2 + 3 + 4 + 5);
-  EXPECT_NE(r.summary.termination.find("no rational with np + nq from 2 to 6"),
-            std::string::npos)
+  EXPECT_NE(r.summary.termination.find("no rational with np + nq from 2 to 6"), std::string::npos)
       << r.summary.termination;
 }
 

@@ -100,8 +100,8 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
     const QpSolution sol =
         solve_qp(step_program(table, y, q, delta, np, nq, o.denominator_floor), o.backend);
     if (sol.status != QpStatus::kOptimal) {
-      out.message = "the linear program of step " + std::to_string(k + 1) +
-                    " was not solved: " + sol.message;
+      out.message =
+          "the linear program of step " + std::to_string(k + 1) + " was not solved: " + sol.message;
       return out;
     }
     const double z = sol.x[np + nq];
@@ -145,16 +145,17 @@ void DcaOptions::validate() const {
     throw UsageError("the denominator needs at least 1 term (nq), not " +
                      std::to_string(denominator_terms));
   if (!(denominator_floor > 0 && denominator_floor < 1))
-    throw UsageError("the denominator floor of rational-dca must lie in (0, 1), with q's "
-                     "coefficients in [-1, 1]");
+    throw UsageError(
+        "the denominator floor of rational-dca must lie in (0, 1), with q's "
+        "coefficients in [-1, 1]");
   if (max_iterations < 1)
     throw UsageError("the iteration limit must be at least 1, not " +
                      std::to_string(max_iterations));
-  if (!(tolerance >= 0 && tolerance < 1))
-    throw UsageError("the tolerance must lie in [0, 1)");
+  if (!(tolerance >= 0 && tolerance < 1)) throw UsageError("the tolerance must lie in [0, 1)");
   if (backend == QpBackend::kGoldfarbIdnani)
-    throw UsageError("rational-dca solves linear programs: its solver is clp or cgal, not "
-                     "goldfarb-idnani (strictly convex QPs only)");
+    throw UsageError(
+        "rational-dca solves linear programs: its solver is clp or cgal, not "
+        "goldfarb-idnani (strictly convex QPs only)");
 }
 
 IntervalFitResult fit_dca(const RationalData& data, const DcaOptions& options) {

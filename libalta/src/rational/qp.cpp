@@ -11,7 +11,7 @@ namespace alta::rational {
 namespace {
 
 constexpr std::array<QpBackend, 3> kBackends = {QpBackend::kGoldfarbIdnani, QpBackend::kClp,
-                                                 QpBackend::kCgal};
+                                                QpBackend::kCgal};
 
 void check_sizes(const QuadraticProgram& qp) {
   const Eigen::Index n = qp.gradient.size();
@@ -38,9 +38,12 @@ std::span<const QpBackend> all_qp_backends() { return kBackends; }
 
 std::string_view name(QpBackend backend) {
   switch (backend) {
-    case QpBackend::kGoldfarbIdnani: return "goldfarb-idnani";
-    case QpBackend::kClp: return "clp";
-    case QpBackend::kCgal: return "cgal";
+    case QpBackend::kGoldfarbIdnani:
+      return "goldfarb-idnani";
+    case QpBackend::kClp:
+      return "clp";
+    case QpBackend::kCgal:
+      return "cgal";
   }
   return "?";
 }
@@ -55,9 +58,12 @@ QpBackend parse_qp_backend(std::string_view s) {
 QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend) {
   check_sizes(qp);
   switch (backend) {
-    case QpBackend::kGoldfarbIdnani: return solve_qp_goldfarb_idnani(qp);
-    case QpBackend::kClp: return solve_qp_clp(qp);
-    case QpBackend::kCgal: return solve_qp_cgal(qp);
+    case QpBackend::kGoldfarbIdnani:
+      return solve_qp_goldfarb_idnani(qp);
+    case QpBackend::kClp:
+      return solve_qp_clp(qp);
+    case QpBackend::kCgal:
+      return solve_qp_cgal(qp);
   }
   throw UsageError("unknown QP solver");
 }

@@ -1,7 +1,6 @@
 // solve_qp on COIN-OR CLP.
 #include <ClpSimplex.hpp>
 #include <CoinFinite.hpp>
-
 #include <cmath>
 #include <string>
 #include <vector>
@@ -101,11 +100,26 @@ QpSolution solve_qp_clp(const QuadraticProgram& qp) {
   QpSolution s;
   s.iterations = model.numberIterations();
   switch (model.status()) {
-    case 0: s.status = QpStatus::kOptimal; s.message = "optimal"; break;
-    case 1: s.status = QpStatus::kInfeasible; s.message = "primal infeasible"; break;
-    case 2: s.status = QpStatus::kUnbounded; s.message = "dual infeasible (unbounded)"; break;
-    case 3: s.status = QpStatus::kFailed; s.message = "stopped on iterations or time"; break;
-    default: s.status = QpStatus::kFailed; s.message = "stopped on numerical difficulties"; break;
+    case 0:
+      s.status = QpStatus::kOptimal;
+      s.message = "optimal";
+      break;
+    case 1:
+      s.status = QpStatus::kInfeasible;
+      s.message = "primal infeasible";
+      break;
+    case 2:
+      s.status = QpStatus::kUnbounded;
+      s.message = "dual infeasible (unbounded)";
+      break;
+    case 3:
+      s.status = QpStatus::kFailed;
+      s.message = "stopped on iterations or time";
+      break;
+    default:
+      s.status = QpStatus::kFailed;
+      s.message = "stopped on numerical difficulties";
+      break;
   }
   if (s.status != QpStatus::kOptimal) return s;
   const double* x = model.primalColumnSolution();

@@ -161,7 +161,8 @@ QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp) {
     double worst = -tolerance;
     for (int i = 0; i < rows; ++i) {
       if (is_active[static_cast<std::size_t>(i)]) continue;
-      const double slack = normals[static_cast<std::size_t>(i)].dot(x) - rhs[static_cast<std::size_t>(i)];
+      const double slack =
+          normals[static_cast<std::size_t>(i)].dot(x) - rhs[static_cast<std::size_t>(i)];
       if (slack < worst) worst = slack, p = i;
     }
     if (p < 0) break;
@@ -180,7 +181,8 @@ QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp) {
       double t1 = kInfinity;
       int k = -1;
       for (int j = 0; j < active.size(); ++j)
-        if (r[j] > 0 && active.multipliers()[j] / r[j] < t1) t1 = active.multipliers()[j] / r[j], k = j;
+        if (r[j] > 0 && active.multipliers()[j] / r[j] < t1)
+          t1 = active.multipliers()[j] / r[j], k = j;
       // The full (primal) step: the t making p's slack 0. z'n_p = |d_2|^2,
       // zero (to rounding) when n_p depends on the active normals.
       const double zn = z.dot(np);
@@ -188,8 +190,9 @@ QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp) {
       const double t2 = zn > 1e3 * kEpsilon * d.squaredNorm() ? -slack / zn : kInfinity;
       if (t1 == kInfinity && t2 == kInfinity) {
         s.status = QpStatus::kInfeasible;
-        s.message = "infeasible: a violated constraint depends on active ones with no multiplier "
-                    "to give way";
+        s.message =
+            "infeasible: a violated constraint depends on active ones with no multiplier "
+            "to give way";
         return s;
       }
       const double t = std::min(t1, t2);
@@ -211,7 +214,9 @@ QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp) {
   s.multipliers = Eigen::VectorXd::Zero(m);
   for (int j = 0; j < active.size(); ++j) {
     const int row = active.rows()[static_cast<std::size_t>(j)];
-    if (row < m) s.multipliers[row] = std::max(0.0, active.multipliers()[j]) * scale[static_cast<std::size_t>(row)];
+    if (row < m)
+      s.multipliers[row] =
+          std::max(0.0, active.multipliers()[j]) * scale[static_cast<std::size_t>(row)];
   }
   return s;
 }

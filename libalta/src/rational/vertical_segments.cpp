@@ -117,8 +117,8 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
     out.rounds = round;
     ++out.solves;
     out.active = active.size();
-    const QpSolution sol = solve_qp(interval_program(table, data, channel, np, nq, active, o),
-                                    o.backend);
+    const QpSolution sol =
+        solve_qp(interval_program(table, data, channel, np, nq, active, o), o.backend);
     if (sol.status == QpStatus::kInfeasible) {
       out.status = ChannelStatus::kInfeasible;
       out.message = "no rational with " + std::to_string(np) + " + " + std::to_string(nq) +
@@ -137,9 +137,8 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
     violated.clear();
     bool stalled = false;
     for (std::size_t s = 0; s < n; ++s) {
-      const double v = violation(p[static_cast<Eigen::Index>(s)],
-                                 q[static_cast<Eigen::Index>(s)], data.lower(s)[channel],
-                                 data.upper(s)[channel]);
+      const double v = violation(p[static_cast<Eigen::Index>(s)], q[static_cast<Eigen::Index>(s)],
+                                 data.lower(s)[channel], data.upper(s)[channel]);
       if (v == 0) continue;
       if (is_active[s])
         stalled = true;
@@ -181,8 +180,8 @@ void check_data(const RationalData& data, int unknowns) {
 }
 
 // rational-qp at one size, on a table of at least max(np, nq) terms.
-IntervalFitResult fit_with_table(const BasisTable& table, const RationalData& data, int np,
-                                 int nq, const VerticalSegmentOptions& o) {
+IntervalFitResult fit_with_table(const BasisTable& table, const RationalData& data, int np, int nq,
+                                 const VerticalSegmentOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   IntervalFitResult r;
   r.function = RationalFunction::for_data(data, o.basis, np, nq);
@@ -201,15 +200,15 @@ IntervalFitResult fit_with_table(const BasisTable& table, const RationalData& da
     if (out.status == ChannelStatus::kInfeasible) s.infeasible = true;
     if (out.status != ChannelStatus::kInterpolates && all_interpolate) {
       all_interpolate = false;
-      first_failure = (data.channels() > 1 ? "channel " + std::to_string(c + 1) + ": " : "") +
-                      out.message;
+      first_failure =
+          (data.channels() > 1 ? "channel " + std::to_string(c + 1) + ": " : "") + out.message;
     }
   }
   measure_interval_fit(r.function, data, s);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (s.interpolates)
-    s.termination = "every interval holds (np " + std::to_string(np) + ", nq " +
-                    std::to_string(nq) + ")";
+    s.termination =
+        "every interval holds (np " + std::to_string(np) + ", nq " + std::to_string(nq) + ")";
   else if (all_interpolate)
     s.termination = std::to_string(s.violated_intervals) +
                     " values fall outside their intervals by rounding (widen interval_margin)";

@@ -99,7 +99,7 @@ struct IntervalFitSummary {
   // Programs solved (QPs for rational-qp and rational-parallel, LPs for
   // rational-dca), over every channel and size.
   int iterations = 0;
-  int rounds = 0;                  // rational-qp: the most rounds of any channel
+  int rounds = 0;                    // rational-qp: the most rounds of any channel
   std::uint64_t active_samples = 0;  // rational-qp: the most samples of any channel's last program
   double seconds = 0;
   std::string termination;
@@ -139,7 +139,7 @@ struct ParallelResult {
   // The chosen function; when no size interpolates, the one of the largest
   // N tried with the fewest violated intervals (then least L2).
   RationalFunction function;
-  IntervalFitSummary summary;  // fitter "rational-parallel"
+  IntervalFitSummary summary;         // fitter "rational-parallel"
   std::vector<SizeAttempt> attempts;  // by N, then np
 };
 
