@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -50,6 +51,8 @@ int values_outside(const RationalFunction& f, const RationalData& data) {
 }
 
 // ---- the QP backends ----------------------------------------------------
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The backends the fitters' QPs are tested with: CLP's quadratic simplex is
 // not reliable on them (qp.h).
@@ -102,6 +105,22 @@ TEST(RationalQp, EveryBackendSolvesASmallQpToItsAnalyticOptimum) {
   }
 }
 
+TEST(RationalQp, EveryBackendHonoursVariableBounds) {
+  // small_qp() with x2 <= 1: then x = (3, 1), H x = (7, 5) = 7 (1, 1) +
+  // 2 (0, -1), the bound's multiplier 2 and the rows' (7, 0, 0).
+  QuadraticProgram qp = small_qp();
+  qp.variable_lower = Eigen::Vector2d(-kInfinity, -kInfinity);
+  qp.variable_upper = Eigen::Vector2d(kInfinity, 1);
+  for (QpBackend backend : all_qp_backends()) {
+    const QpSolution s = solve_qp(qp, backend);
+    ASSERT_EQ(s.status, QpStatus::kOptimal) << name(backend) << ": " << s.message;
+    EXPECT_NEAR(s.x[0], 3, 1e-9) << name(backend);
+    EXPECT_NEAR(s.x[1], 1, 1e-9) << name(backend);
+    EXPECT_NEAR(s.multipliers[0], 7, 1e-8) << name(backend);
+    EXPECT_NEAR(s.multipliers[1], 0, 1e-8) << name(backend);
+  }
+}
+
 TEST(RationalQp, LpBackendsSolveALinearProgramWithBounds) {
   // min x1 + x2 subject to x1 + 2 x2 >= 2, 3 x1 + x2 >= 3, 0 <= x <= 10:
   // the vertex (0.8, 0.6).
@@ -128,6 +147,42 @@ TEST(RationalQp, EveryBackendReportsAnInfeasibleProgram) {
   qp.lower_bounds = Eigen::Vector2d(1, 0);
   for (QpBackend backend : all_qp_backends())
     EXPECT_EQ(solve_qp(qp, backend).status, QpStatus::kInfeasible) << name(backend);
+}
+
+TEST(RationalQp, GoldfarbIdnaniAgreesWithTheExactSolverOnRandomPrograms) {
+  // Random strictly convex programs, some feasible and some not: the same
+  // status, and at an optimum the same point and KKT conditions that hold.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0, 1);
+  int feasible = 0, infeasible = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 3 + trial % 6, m = 4 + 3 * (trial % 7);
+    QuadraticProgram qp;
+    const Eigen::MatrixXd f = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+    qp.hessian = f * f.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+    qp.gradient = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    qp.constraints = Eigen::MatrixXd::NullaryExpr(m, n, [&] { return normal(rng); });
+    // Right-hand sides around a random point: negative offsets keep it
+    // feasible; larger positive ones make some programs infeasible.
+    const Eigen::VectorXd center = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    const double push = trial % 2 ? 3.0 : -0.5;
+    qp.lower_bounds = qp.constraints * center +
+                      Eigen::VectorXd::NullaryExpr(m, [&] { return push + normal(rng); });
+    const QpSolution dense = solve_qp(qp, QpBackend::kGoldfarbIdnani);
+    const QpSolution exact = solve_qp(qp, QpBackend::kCgal);
+    ASSERT_EQ(dense.status, exact.status) << "trial " << trial << ": " << dense.message;
+    if (exact.status == QpStatus::kInfeasible) {
+      ++infeasible;
+      continue;
+    }
+    ASSERT_EQ(exact.status, QpStatus::kOptimal);
+    ++feasible;
+    EXPECT_LT((dense.x - exact.x).norm(), 1e-8 * (1 + exact.x.norm())) << "trial " << trial;
+    EXPECT_LT(kkt_violation(qp, dense), 1e-8) << "trial " << trial;
+    EXPECT_LT(kkt_violation(qp, exact), 1e-8) << "trial " << trial;
+  }
+  EXPECT_GT(feasible, 5);
+  EXPECT_GT(infeasible, 5);
 }
 
 TEST(RationalQp, BackendNamesAndSizeChecks) {
