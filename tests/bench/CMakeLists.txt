@@ -23,3 +23,13 @@ target_link_libraries(alta-bench-rational-ls PRIVATE alta::alta CLI11::CLI11)
 target_compile_options(alta-bench-rational-ls PRIVATE ${ALTA_WARNINGS})
 set_target_properties(alta-bench-rational-ls PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The vertical-segment fitters (rational-qp, rational-parallel, rational-dca)
+# with each QP/LP backend, on Kirby2 or a MERL-like 3-D dataset.
+add_executable(alta-bench-rational-qp rational_qp.cpp)
+target_link_libraries(alta-bench-rational-qp PRIVATE alta::alta CLI11::CLI11)
+target_compile_options(alta-bench-rational-qp PRIVATE ${ALTA_WARNINGS})
+target_compile_definitions(alta-bench-rational-qp PRIVATE
+  ALTA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+set_target_properties(alta-bench-rational-qp PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
