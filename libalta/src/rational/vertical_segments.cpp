@@ -31,8 +31,10 @@ struct ChannelOutcome {
 
 // Farthest-point sampling in the unit box: each next sample is the one
 // farthest from all chosen so far, starting from the one nearest the
-// centre. Spreads a few samples over the domain whatever their order.
-std::vector<std::size_t> spread_subset(const BasisTable& table, std::size_t k) {
+// centre. Spreads a few samples over the domain whatever their order. Each
+// prefix of the order is the subset of its size, so that one order serves
+// every channel and every size of rational-parallel.
+std::vector<std::size_t> spread_order(const BasisTable& table, std::size_t k) {
   const std::size_t n = table.count();
   k = std::min(k, n);
   std::vector<double> distance(n, kInfinity);
@@ -55,6 +57,11 @@ std::vector<std::size_t> spread_subset(const BasisTable& table, std::size_t k) {
     if (farthest <= 0) break;  // every sample sits on a chosen one
   }
   return chosen;
+}
+
+std::size_t first_program_size(int np, int nq, const VerticalSegmentOptions& o) {
+  return o.initial_samples > 0 ? static_cast<std::size_t>(o.initial_samples)
+                               : static_cast<std::size_t>(2 * (np + nq));
 }
 
 // The program of the samples in `active`: min |x|^2 subject to the three
@@ -97,19 +104,20 @@ double violation(double p, double q, double lo, double hi) {
   return (f < lo ? lo - f : f - hi) / width;
 }
 
-ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, int channel, int np,
-                           int nq, const VerticalSegmentOptions& o) {
+ChannelOutcome fit_channel(const BasisTable& table, const std::vector<std::size_t>& spread,
+                           const RationalData& data, int channel, int np, int nq,
+                           const VerticalSegmentOptions& o) {
   ChannelOutcome out;
   out.a = Eigen::VectorXd::Zero(np);
   out.b = Eigen::VectorXd::Zero(nq);
   out.b[0] = 1;
   const std::size_t n = data.count();
-  const std::size_t first = o.initial_samples > 0 ? static_cast<std::size_t>(o.initial_samples)
-                                                  : static_cast<std::size_t>(2 * (np + nq));
+  const std::size_t first = first_program_size(np, nq, o);
   const std::size_t per_round = o.samples_per_round > 0
                                     ? static_cast<std::size_t>(o.samples_per_round)
                                     : static_cast<std::size_t>(np + nq);
-  std::vector<std::size_t> active = spread_subset(table, first);
+  std::vector<std::size_t> active(
+      spread.begin(), spread.begin() + static_cast<std::ptrdiff_t>(std::min(first, spread.size())));
   std::vector<char> is_active(n, 0);
   for (std::size_t s : active) is_active[s] = 1;
   std::vector<std::pair<double, std::size_t>> violated;
@@ -180,7 +188,8 @@ void check_data(const RationalData& data, int unknowns) {
 }
 
 // rational-qp at one size, on a table of at least max(np, nq) terms.
-IntervalFitResult fit_with_table(const BasisTable& table, const RationalData& data, int np, int nq,
+IntervalFitResult fit_with_table(const BasisTable& table, const std::vector<std::size_t>& spread,
+                                 const RationalData& data, int np, int nq,
                                  const VerticalSegmentOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   IntervalFitResult r;
@@ -191,7 +200,7 @@ IntervalFitResult fit_with_table(const BasisTable& table, const RationalData& da
   bool all_interpolate = true;
   std::string first_failure;
   for (int c = 0; c < data.channels(); ++c) {
-    const ChannelOutcome out = fit_channel(table, data, c, np, nq, o);
+    const ChannelOutcome out = fit_channel(table, spread, data, c, np, nq, o);
     std::copy(out.a.begin(), out.a.end(), r.function.numerator(c).begin());
     std::copy(out.b.begin(), out.b.end(), r.function.denominator(c).begin());
     s.iterations += out.solves;
@@ -255,7 +264,8 @@ IntervalFitResult fit_vertical_segments(const RationalData& data,
   const int np = options.numerator_terms, nq = options.denominator_terms;
   check_data(data, np + nq);
   const BasisTable table(data, options.basis, std::max(np, nq));
-  return fit_with_table(table, data, np, nq, options);
+  return fit_with_table(table, spread_order(table, first_program_size(np, nq, options)), data, np,
+                        nq, options);
 }
 
 ParallelResult fit_vertical_segments_parallel(const RationalData& data,
@@ -266,6 +276,8 @@ ParallelResult fit_vertical_segments_parallel(const RationalData& data,
   const int largest = std::min<int>(options.max_total_terms,
                                     static_cast<int>(std::min<std::size_t>(data.count(), 1 << 20)));
   const BasisTable table(data, options.fit.basis, std::max(1, largest - 1));
+  const std::vector<std::size_t> spread =
+      spread_order(table, first_program_size(1, largest - 1, options.fit));
   ParallelResult result;
   IntervalFitSummary& s = result.summary;
   int solves = 0;
@@ -281,7 +293,7 @@ ParallelResult fit_vertical_segments_parallel(const RationalData& data,
         workers.emplace_back([&] {
           for (int k = next++; k < splits; k = next++)
             fits[static_cast<std::size_t>(k)] =
-                fit_with_table(table, data, k + 1, total - k - 1, options.fit);
+                fit_with_table(table, spread, data, k + 1, total - k - 1, options.fit);
         });
     }
     // The best of this size: interpolating first, then fewest violations,
