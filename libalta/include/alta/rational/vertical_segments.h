@@ -1,6 +1,6 @@
 // rational-qp and rational-parallel: rational functions through vertical
 // segments (Pacanowski et al. 2012, "Rational BRDF", after Salazar Celis,
-// Cuyt and Verdonk's rational interpolation of intervals).
+// Cuyt and Verdonk's rational approximation of vertically segmented data).
 //
 // Every sample i and channel c has an interval [lo_ic, hi_ic] (the data's
 // own, or made by --dt / --dt-relative, rational_data.h). A channel's
@@ -30,11 +30,19 @@
 // samples_per_round, by default np + nq; violation is the distance of p/q
 // outside the interval relative to its width, q <= 0 counts worst), and
 // solve again, until every interval holds (interpolates) or a program is
-// infeasible. Infeasibility proves that no rational of these sizes whose
-// denominator is positive at the samples interpolates the intervals (a q
-// negative at every sample is -q, the same function): it is a result
-// (summary.infeasible), not an exception. Running out of rounds proves
-// nothing and says so.
+// infeasible. Infeasibility proves (exactly with the cgal solver, to
+// rounding with goldfarb-idnani) that no rational of these sizes whose
+// denominator is positive at the samples interpolates the intervals, as
+// narrowed by the margin (a q negative at every sample is -q, the same
+// function): it is a result (summary.infeasible), not an exception. Running
+// out of rounds proves nothing and says so. Whether every interval holds is
+// decided at the end from the returned function's own values
+// (RationalFunction::evaluate), with no tolerance.
+//
+// The programs are solved by goldfarb-idnani by default; cgal takes the same
+// rounds to the same coefficients exactly, tens to thousands of times
+// slower; clp is not reliable on these programs (qp.h, and the figures in
+// tests/bench/README.md).
 //
 // rational-parallel tries the sizes for you: for every total N = np + nq
 // from min_total_terms to max_total_terms, every split np, nq >= 1, in
