@@ -18,7 +18,8 @@
 //   and -1 <= b_j <= 1 for q's coefficients (the normalization: p/q is
 //   unchanged by scaling both).
 //
-// p_k / q_k scaled to max_j |b_j| = 1 is feasible with z = 0, so z* <= 0;
+// p_k / q_k scaled to max_j |b_j| = 1 is feasible with z = 0 (when the
+// scaled q_k stays above the floor at the samples), so z* <= 0;
 // when z* < 0 the new p/q has |p - y q| < delta_k q at every sample, a
 // smaller maximum error delta_{k+1}. Dividing by q_k (the "differential
 // correction") is what makes the convergence superlinear. The iteration
