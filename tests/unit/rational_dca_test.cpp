@@ -35,24 +35,26 @@ double max_error(const RationalFunction& f, const RationalData& data) {
 
 TEST(RationalDca, LowersTheMaximumErrorMonotonicallyAndBeatsLeastSquares) {
   const RationalData data = kirby2();
-  LeastSquaresOptions ls;
-  ls.numerator_terms = 3;
-  ls.denominator_terms = 3;
-  const LeastSquaresResult least_squares = fit_least_squares(data, ls);
-  {
+  for (int terms : {3, 4}) {
+    LeastSquaresOptions ls;
+    ls.numerator_terms = terms;
+    ls.denominator_terms = terms;
+    const LeastSquaresResult least_squares = fit_least_squares(data, ls);
     DcaOptions o;
-    o.numerator_terms = 3;
-    o.denominator_terms = 3;
+    o.numerator_terms = terms;
+    o.denominator_terms = terms;
     const IntervalFitResult r = fit_dca(data, o);
     const IntervalFitSummary& s = r.summary;
     EXPECT_EQ(s.fitter, "rational-dca");
     ASSERT_GE(s.linf_history.size(), 3u) << s.termination;
     for (std::size_t k = 1; k < s.linf_history.size(); ++k)
-      EXPECT_LE(s.linf_history[k], s.linf_history[k - 1]) << "step " << k;
+      EXPECT_LE(s.linf_history[k], s.linf_history[k - 1]) << terms << " terms, step " << k;
     EXPECT_NEAR(s.linf, s.linf_history.back(), 1e-9 * s.linf);
     EXPECT_NEAR(max_error(r.function, data), s.linf, 1e-12);
-    EXPECT_LT(s.linf, least_squares.summary.linf) << s.termination;
+    // Kirby2: 0.324 against 0.573 at 3 + 3 terms, 0.0395 against 0.0490 at 4 + 4.
+    EXPECT_LT(s.linf, least_squares.summary.linf) << terms << " terms: " << s.termination;
     EXPECT_NE(s.termination.find("converged"), std::string::npos) << s.termination;
+    // Every step's LP but the last lowered the error.
     EXPECT_EQ(s.iterations, static_cast<int>(s.linf_history.size()));
   }
 }

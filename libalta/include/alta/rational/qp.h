@@ -80,7 +80,9 @@ struct QpSolution {
 
 // Solves qp with one backend. Throws UsageError when the sizes of qp's
 // parts disagree; everything the solver itself finds is in the status.
-// Safe to call from several threads at once, each with its own problem.
+// Safe to call from several threads at once, each with its own problem:
+// every backend builds its solver's state per call (rational-parallel runs
+// each backend in two threads).
 QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend);
 
 }  // namespace alta::rational
