@@ -313,6 +313,43 @@ TEST(RationalVerticalSegments, AlternatingValuesAreReportedAsNotInterpolating) {
   }
 }
 
+TEST(RationalVerticalSegments, RunningOutOfRoundsIsNeitherSuccessNorProof) {
+  VerticalSegmentOptions o;
+  o.numerator_terms = 4;
+  o.denominator_terms = 4;
+  o.max_rounds = 1;
+  const IntervalFitResult r = fit_vertical_segments(kirby2_with_intervals(0.1), o);
+  EXPECT_FALSE(r.summary.interpolates);
+  EXPECT_FALSE(r.summary.infeasible);
+  EXPECT_EQ(r.summary.iterations, 1);
+  EXPECT_NE(r.summary.termination.find("round limit (1)"), std::string::npos)
+      << r.summary.termination;
+}
+
+TEST(RationalVerticalSegments, EveryChannelIsFittedOnItsOwn) {
+  // Kirby2's values and an affine image of them, as two channels: each
+  // interpolates its own intervals at 4 + 4 terms.
+  stream::SampleCollector collector;
+  io::read_alta_data(test::test_data("Kirby2.dat"), collector);
+  const RationalData one = RationalData::from_samples(collector.datasets().at(0).header,
+                                                      collector.datasets().at(0).samples);
+  stream::SampleBlock b(1, 2, false);
+  for (std::size_t i = 0; i < one.count(); ++i) {
+    const double y[2] = {one.value(i)[0], 0.5 * one.value(i)[0] + 3};
+    b.push_back(one.input(i), y);
+  }
+  RationalData two = RationalData::from_samples(unknown_input(1, 2), b);
+  two.make_intervals(0.1, IntervalWidth::kAbsolute);
+  VerticalSegmentOptions o;
+  o.numerator_terms = 4;
+  o.denominator_terms = 4;
+  const IntervalFitResult r = fit_vertical_segments(two, o);
+  EXPECT_TRUE(r.summary.interpolates) << r.summary.termination;
+  EXPECT_EQ(values_outside(r.function, two), 0);
+  EXPECT_EQ(r.function.channels(), 2);
+  EXPECT_GE(r.summary.iterations, 2);  // at least one program per channel
+}
+
 TEST(RationalVerticalSegments, BadOptionsAndDataAreRefusedWithOneMessage) {
   const RationalData data = kirby2_with_intervals(0.1);
   VerticalSegmentOptions o;
