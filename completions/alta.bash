@@ -44,7 +44,7 @@ _alta() {
       opts="$common -m --model --fitter --metric --max-theta --max-iterations --threads"
       opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
       opts+=" --np --nq --numerator-degree --denominator-degree --basis --raw-coordinates"
-      opts+=" --dt --dt-relative"
+      opts+=" --dt --dt-relative --solver --min-denominator --min-terms --max-terms"
       opts+=" --no-progress"
       ;;
     alta-eval) opts="$common --grid --resolution --min --max" ;;
@@ -87,8 +87,12 @@ _alta() {
       mapfile -t COMPREPLY < <(compgen -W "chebyshev legendre monomial" -- "${cur,,}")
       return 0
       ;;
+    --solver)
+      mapfile -t COMPREPLY < <(compgen -W "goldfarb-idnani clp cgal" -- "${cur,,}")
+      return 0
+      ;;
     --tolerance | --algorithm | --multistart | --name | --np | --nq | --numerator-degree | \
-      --denominator-degree | --dt | --dt-relative)
+      --denominator-degree | --dt | --dt-relative | --min-denominator | --min-terms | --max-terms)
       return 0
       ;;
     --init)
@@ -96,7 +100,7 @@ _alta() {
       return 0
       ;;
     --fitter)
-      mapfile -t COMPREPLY < <(compgen -W "ceres eigen ipopt nlopt rational-ls" -- "${cur,,}")
+      mapfile -t COMPREPLY < <(compgen -W "ceres eigen ipopt nlopt rational-ls rational-qp rational-parallel rational-dca" -- "${cur,,}")
       return 0
       ;;
     -m | --model | --max-theta | --max-iterations | --threads | --fix | --shared | --per-channel)

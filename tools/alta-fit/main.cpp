@@ -1,5 +1,6 @@
 // alta-fit: fit an analytic model to a stream of BRDF samples.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -38,7 +39,9 @@ const std::vector<std::string> kAnalyticOnly{"--model", "--algorithm", "--multis
                                              "--per-channel"};
 const std::vector<std::string> kRationalOnly{"--np", "--nq", "--numerator-degree",
                                              "--denominator-degree", "--basis",
-                                             "--raw-coordinates", "--dt", "--dt-relative"};
+                                             "--raw-coordinates", "--dt", "--dt-relative",
+                                             "--solver", "--min-denominator", "--min-terms",
+                                             "--max-terms"};
 
 void add_options(CLI::App& app, Options& o) {
   app.add_option("-m,--model", o.model,
@@ -102,6 +105,20 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--dt-relative", o.dt_relative,
                  "Rational fitters: give every sample the interval value +- DT |value|")
       ->type_name("DT");
+  app.add_option("--solver", o.rational.solver,
+                 "rational-qp, -parallel, -dca: goldfarb-idnani (QP default), clp (LP "
+                 "default), cgal (exact)")
+      ->type_name("NAME");
+  app.add_option("--min-denominator", o.rational.denominator_floor,
+                 "rational-qp, -parallel, -dca: keep q >= C at the samples (default 1; "
+                 "rational-dca 1e-6)")
+      ->type_name("C");
+  app.add_option("--min-terms", o.rational.min_total_terms,
+                 "rational-parallel: the smallest np + nq to try (default 2)")
+      ->type_name("N");
+  app.add_option("--max-terms", o.rational.max_total_terms,
+                 "rational-parallel: the largest np + nq to try")
+      ->type_name("N");
   app.add_flag("--no-progress", o.no_progress,
                "Show no progress line (shown on stderr while fitting when it is a terminal)");
 }
@@ -158,6 +175,17 @@ void run_rational(alta::cli::Tool& tool, Options& o) {
     ro.dt = o.dt_relative;
     ro.width = alta::rational::IntervalWidth::kRelative;
   }
+  std::transform(ro.fitter.begin(), ro.fitter.end(), ro.fitter.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool parallel = ro.fitter == "rational-parallel";
+  for (const char* flag : {"--np", "--nq", "--numerator-degree", "--denominator-degree"})
+    if (parallel && tool.app().count(flag))
+      throw alta::UsageError(std::string(flag) +
+                             " does not apply to rational-parallel, which searches the sizes: "
+                             "give --min-terms and --max-terms");
+  for (const char* flag : {"--min-terms", "--max-terms"})
+    if (!parallel && tool.app().count(flag))
+      throw alta::UsageError(std::string(flag) + " applies to rational-parallel only");
   ro.validate();
   alta::rational::RationalData data;
   if (!data.read(tool.input_stream()))
@@ -250,9 +278,13 @@ void finish(alta::cli::Tool& tool, const Options& o, const alta::stream::Header&
   model.origin().history = header.history;
   model.origin().history.push_back(tool.command_line());
   model.origin().metadata = header.metadata;
+  // The interval fitters start from no cost of their own.
+  const std::string costs = std::isfinite(s.initial_cost)
+                                ? "cost " + alta::io::format_double(s.initial_cost) + " -> " +
+                                      alta::io::format_double(s.final_cost)
+                                : "sum of squares " + alta::io::format_double(s.final_cost);
   tool.verbose("fitter " + s.fitter + ", metric " + s.metric + ", " + std::to_string(s.samples) +
-               " samples: cost " + alta::io::format_double(s.initial_cost) + " -> " +
-               alta::io::format_double(s.final_cost) + " in " + std::to_string(s.iterations) +
+               " samples: " + costs + " in " + std::to_string(s.iterations) +
                " iterations, " + alta::io::format_double(std::round(s.seconds * 1000) / 1000) +
                " s; " + s.termination);
   if (std::isfinite(s.l2))

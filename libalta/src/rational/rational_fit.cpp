@@ -1,5 +1,10 @@
 #include "alta/rational/rational_fit.h"
 
+#include <limits>
+
+#include "alta/rational/dca.h"
+#include "alta/rational/vertical_segments.h"
+
 #include "alta/error.h"
 #include "alta/io/number_format.h"
 #include "util/text.h"
@@ -39,8 +44,87 @@ model::Model fit_ls(RationalData& data, const RationalFitOptions& options) {
   return m;
 }
 
+// The model of an interval fitter's result, its summary as FitSummary's.
+model::Model interval_model(RationalData& data, const IntervalFitResult& r, bool converged) {
+  const auto& s = r.summary;
+  model::Model m = model::Model::from_rational(data.header().parametrization, r.function);
+  auto& out = m.fit_summary();
+  out.fitter = s.fitter;
+  out.metric = s.fitter == "rational-dca" ? "linf" : "intervals";
+  out.termination = "np " + std::to_string(s.numerator_terms) + ", nq " +
+                    std::to_string(s.denominator_terms) + ", solver " + s.solver + ", " +
+                    std::to_string(s.iterations) + " programs: " + s.termination;
+  out.converged = converged;
+  out.iterations = s.iterations;
+  out.initial_cost = std::numeric_limits<double>::quiet_NaN();
+  out.final_cost = s.l2 * s.l2 * static_cast<double>(s.samples);
+  out.seconds = s.seconds;
+  out.samples = s.samples;
+  out.l2 = s.l2;
+  out.linf = s.linf;
+  if (data.has_intervals()) {
+    out.intervals_checked = s.samples * static_cast<std::uint64_t>(data.channels());
+    out.intervals_violated = s.violated_intervals;
+  }
+  return m;
+}
+
+VerticalSegmentOptions segment_options(const RationalFitOptions& o) {
+  VerticalSegmentOptions v;
+  v.basis = o.least_squares.basis;
+  v.numerator_terms = o.least_squares.numerator_terms;
+  v.denominator_terms = o.least_squares.denominator_terms;
+  if (o.denominator_floor >= 0) v.denominator_floor = o.denominator_floor;
+  if (!o.solver.empty()) v.backend = parse_qp_backend(o.solver);
+  return v;
+}
+
+void require_terms(const RationalFitOptions& o) {
+  const auto& ls = o.least_squares;
+  if (ls.numerator_terms < 1 || ls.denominator_terms < 1)
+    throw UsageError(o.fitter + " needs --np N and --nq N (numbers of terms, at least 1)");
+}
+
+model::Model fit_qp(RationalData& data, const RationalFitOptions& options) {
+  require_terms(options);
+  const auto r = fit_vertical_segments(data, segment_options(options));
+  return interval_model(data, r, r.summary.interpolates);
+}
+
+model::Model fit_parallel(RationalData& data, const RationalFitOptions& options) {
+  ParallelOptions p;
+  p.fit = segment_options(options);
+  p.min_total_terms = options.min_total_terms;
+  p.max_total_terms = options.max_total_terms;
+  p.threads = options.least_squares.threads;
+  if (p.max_total_terms < 1)
+    throw UsageError("rational-parallel needs --max-terms N, the largest np + nq to try");
+  p.validate();
+  const auto r = fit_vertical_segments_parallel(data, p);
+  return interval_model(data, {r.function, r.summary}, r.summary.interpolates);
+}
+
+model::Model fit_dca_model(RationalData& data, const RationalFitOptions& options) {
+  require_terms(options);
+  DcaOptions d;
+  d.basis = options.least_squares.basis;
+  d.numerator_terms = options.least_squares.numerator_terms;
+  d.denominator_terms = options.least_squares.denominator_terms;
+  if (options.denominator_floor >= 0) d.denominator_floor = options.denominator_floor;
+  if (!options.solver.empty()) d.backend = parse_qp_backend(options.solver);
+  d.max_iterations = options.least_squares.max_iterations;
+  const auto r = fit_dca(data, d);
+  const auto& t = r.summary.termination;
+  const bool converged = t.find("maximum number of iterations") == std::string::npos &&
+                         t.find("was not solved") == std::string::npos;
+  return interval_model(data, r, converged);
+}
+
 const std::vector<Entry>& fitters() {
-  static const std::vector<Entry> all{{"rational-ls", fit_ls}};
+  static const std::vector<Entry> all{{"rational-ls", fit_ls},
+                                      {"rational-qp", fit_qp},
+                                      {"rational-parallel", fit_parallel},
+                                      {"rational-dca", fit_dca_model}};
   return all;
 }
 
@@ -66,7 +150,12 @@ void RationalFitOptions::validate() const {
     for (const auto& n : rational_fitter_names()) known += (known.empty() ? "" : ", ") + n;
     throw UsageError("unknown rational fitter " + in_quotes(fitter) + "; known: " + known);
   }
-  least_squares.validate();
+  const bool sizes_searched = util::iequals(fitter, "rational-parallel");
+  if (!sizes_searched) least_squares.validate();
+  if (!solver.empty()) parse_qp_backend(solver);
+  if (util::iequals(fitter, "rational-ls") && !solver.empty())
+    throw UsageError("rational-ls solves its own linear systems: --solver is for the interval "
+                     "fitters (rational-qp, rational-parallel, rational-dca)");
   if (dt >= 0 && !std::isfinite(dt))
     throw UsageError("the interval half-width must be finite, not " + io::format_double(dt));
 }

@@ -1,7 +1,15 @@
 // The rational fitters behind alta-fit --fitter rational-*: data in, a
 // model (model.h's rational kind) out, with what the fit did in its
 // FitSummary (fitter, sizes in the termination text, L2, Linf, intervals
-// checked and violated, time).
+// checked and violated, time):
+//   rational-ls        least squares (least_squares.h);
+//   rational-qp        through every interval, least coefficient norm
+//                      (vertical_segments.h);
+//   rational-parallel  the smallest np + nq that rational-qp interpolates
+//                      with, every split tried on threads;
+//   rational-dca       the least maximum error (dca.h).
+// An interval fitter's fit "converges" when its function interpolates
+// every interval (rational-dca: when its iteration converged).
 //
 //   RationalFitOptions options;
 //   options.fitter = "rational-ls";
@@ -28,6 +36,15 @@ struct RationalFitOptions {
   // half-width (--dt, --dt-relative), replacing the data's own.
   double dt = -1;
   IntervalWidth width = IntervalWidth::kAbsolute;
+  // rational-qp, rational-parallel, rational-dca: the QP or LP solver
+  // (empty: the fitter's default), and c of q(u_i) >= c (negative: the
+  // fitter's default, 1 for the vertical segments).
+  std::string solver;
+  double denominator_floor = -1;
+  // rational-parallel: the range of N = np + nq it searches, instead of
+  // np and nq.
+  int min_total_terms = 2;
+  int max_total_terms = 0;
 
   // Throws UsageError naming the first bad setting (an unknown fitter
   // among them).
