@@ -13,6 +13,7 @@ Problem::Problem(const model::Model& model, const FitData& data, const FitOption
     : model_(&model), data_(&data), metric_(options.metric), p_(model.free_count()) {
   SampleFilter filter{std::cos(options.effective_max_theta())};
   if (options.effective_max_theta() >= std::numbers::pi / 2) filter.min_cos = -2;
+  samples_.reserve(data.count());
   for (std::size_t s = 0; s < data.count(); ++s)
     if (filter.keep(data.direction(s))) samples_.push_back(s);
   if (samples_.empty())

@@ -3,10 +3,13 @@
 //
 // Samples are kept in blocks of stream::kChunkSamples, as they arrive from
 // a stream, so that preparing a million samples copies each number once and
-// never reallocates.
+// never reallocates. The blocks (3 MiB of directions each) are asked for in
+// huge pages where the kernel grants them: a million samples in 4 KiB pages
+// cost tens of thousands of page faults, a tenth of a second in a VM.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "alta/stream/header.h"
@@ -29,20 +32,26 @@ class FitData {
   const stream::Header& header() const { return header_; }
   // CARTESIAN directions of sample s: V then L.
   const double* direction(std::size_t s) const {
-    return directions_[s / stream::kChunkSamples].data() + 6 * (s % stream::kChunkSamples);
+    return directions_[s / stream::kChunkSamples].get() + 6 * (s % stream::kChunkSamples);
   }
   const double* value(std::size_t s) const {
-    return values_[s / stream::kChunkSamples].data() +
+    return values_[s / stream::kChunkSamples].get() +
            static_cast<std::size_t>(channels()) * (s % stream::kChunkSamples);
   }
 
  private:
+  struct BlockFree {
+    void operator()(double* p) const;
+  };
+  using Block = std::unique_ptr<double[], BlockFree>;
+  static Block new_block(std::size_t doubles);
+
   void begin(const stream::Header& header);
   void append(const stream::SampleView& samples);
 
   stream::Header header_;
   std::size_t count_ = 0;
-  std::vector<std::vector<double>> directions_, values_;
+  std::vector<Block> directions_, values_;
 };
 
 }  // namespace alta::fit
