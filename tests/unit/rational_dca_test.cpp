@@ -10,17 +10,13 @@
 #include "alta/rational/least_squares.h"
 #include "alta/rational/vertical_segments.h"
 #include "alta/stream/sink.h"
+#include "rational_test_data.h"
 #include "test_util.h"
 
 namespace alta::rational {
 namespace {
 
-RationalData kirby2() {
-  stream::SampleCollector collector;
-  io::read_alta_data(test::test_data("Kirby2.dat"), collector);
-  auto& d = collector.datasets().at(0);
-  return RationalData::from_samples(d.header, d.samples);
-}
+RationalData kirby2() { return test::rational_data("Kirby2.dat"); }
 
 // max_i |f(u_i) - y_i|, evaluated here.
 double max_error(const RationalFunction& f, const RationalData& data) {

@@ -11,17 +11,13 @@
 #include "alta/io/alta_data.h"
 #include "alta/rational/least_squares.h"
 #include "alta/stream/sink.h"
+#include "rational_test_data.h"
 #include "test_util.h"
 
 namespace alta::rational {
 namespace {
 
-RationalData kirby2() {
-  stream::SampleCollector collector;
-  io::read_alta_data(test::test_data("Kirby2.dat"), collector);
-  auto& d = collector.datasets().at(0);
-  return RationalData::from_samples(d.header, d.samples);
-}
+RationalData kirby2() { return test::rational_data("Kirby2.dat"); }
 
 // NIST StRD Kirby2's certified values: y = (b1 + b2 x + b3 x^2) / (1 + b4 x + b5 x^2).
 constexpr double kKirby2[5] = {1.6745063063E+00, -1.3927397867E-01, 2.5961181191E-03,
@@ -83,13 +79,7 @@ TEST(RationalLeastSquares, KirbyInEveryBasisIsTheSameOptimum) {
   }
 }
 
-stream::Header unknown_input(int dim_in, int dim_out) {
-  stream::Header h;
-  h.parametrization = param::Parametrization::kUnknownInput;
-  h.dim_in = dim_in;
-  h.dim_out = dim_out;
-  return h;
-}
+using test::unknown_input;
 
 // n points of a theta_h, theta_d, phi_d-like box.
 std::vector<double> points_3d(std::size_t n, unsigned seed) {
@@ -287,10 +277,7 @@ TEST(RationalLeastSquares, RejectsBadOptionsAndData) {
 // gold-metallic-paint slice at np = nq = 20: L2 0.96 against 0.095 at
 // np = nq = 10); the refinement now also starts from the polynomial fit.
 TEST(RationalLeastSquares, NoWorseThanThePolynomialOfItsNumerator) {
-  stream::SampleCollector collector;
-  io::read_alta_data(test::test_data("gold-metallic-paint.alta"), collector);
-  auto& d = collector.datasets().at(0);
-  const RationalData data = RationalData::from_samples(d.header, d.samples);
+  const RationalData data = test::rational_data("gold-metallic-paint.alta");
   for (int np : {10, 20, 40}) {
     LeastSquaresOptions o;
     o.numerator_terms = np;

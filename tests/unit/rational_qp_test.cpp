@@ -13,27 +13,19 @@
 #include "alta/rational/qp.h"
 #include "alta/rational/vertical_segments.h"
 #include "alta/stream/sink.h"
+#include "rational_test_data.h"
 #include "test_util.h"
 
 namespace alta::rational {
 namespace {
 
 RationalData kirby2_with_intervals(double dt) {
-  stream::SampleCollector collector;
-  io::read_alta_data(test::test_data("Kirby2.dat"), collector);
-  auto& d = collector.datasets().at(0);
-  RationalData data = RationalData::from_samples(d.header, d.samples);
+  RationalData data = test::rational_data("Kirby2.dat");
   data.make_intervals(dt, IntervalWidth::kAbsolute);
   return data;
 }
 
-stream::Header unknown_input(int dim_in, int dim_out) {
-  stream::Header h;
-  h.parametrization = param::Parametrization::kUnknownInput;
-  h.dim_in = dim_in;
-  h.dim_out = dim_out;
-  return h;
-}
+using test::unknown_input;
 
 // How many values of f, evaluated here and compared with the data's own
 // bounds, fall outside their intervals.

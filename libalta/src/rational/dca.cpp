@@ -138,12 +138,7 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
 }  // namespace
 
 void DcaOptions::validate() const {
-  if (numerator_terms < 1)
-    throw UsageError("the numerator needs at least 1 term (np), not " +
-                     std::to_string(numerator_terms));
-  if (denominator_terms < 1)
-    throw UsageError("the denominator needs at least 1 term (nq), not " +
-                     std::to_string(denominator_terms));
+  check_term_counts(numerator_terms, denominator_terms);
   if (!(denominator_floor > 0 && denominator_floor < 1))
     throw UsageError(
         "the denominator floor of rational-dca must lie in (0, 1), with q's "

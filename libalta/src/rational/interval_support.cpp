@@ -1,5 +1,7 @@
 #include "rational/interval_support.h"
 
+#include "alta/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -44,6 +46,15 @@ void measure_interval_fit(const RationalFunction& f, const RationalData& data,
   s.linf = linf;
   s.violated_intervals = violated;
   s.interpolates = data.has_intervals() && violated == 0;
+}
+
+void check_term_counts(int numerator_terms, int denominator_terms) {
+  if (numerator_terms < 1)
+    throw UsageError("the numerator needs at least 1 term (np), not " +
+                     std::to_string(numerator_terms));
+  if (denominator_terms < 1)
+    throw UsageError("the denominator needs at least 1 term (nq), not " +
+                     std::to_string(denominator_terms));
 }
 
 }  // namespace alta::rational

@@ -36,6 +36,10 @@ class BasisTable {
   RowMatrix phi_, t_;
 };
 
+// Throws UsageError unless np and nq are at least 1 (the interval fitters'
+// options' validate()).
+void check_term_counts(int numerator_terms, int denominator_terms);
+
 // Fills the summary's sizes, samples, l2, linf, violated_intervals and
 // interpolates from function's values at data's samples, by
 // RationalFunction::evaluate.

@@ -17,6 +17,20 @@ struct Entry {
   model::Model (*fit)(RationalData&, const RationalFitOptions&);
 };
 
+// What every rational fitter measures of its function, in FitSummary's
+// terms; the interval counts only where the data has intervals.
+void set_errors(model::FitSummary& out, const RationalData& data, double seconds,
+                std::uint64_t samples, double l2, double linf, std::uint64_t violated) {
+  out.seconds = seconds;
+  out.samples = samples;
+  out.l2 = l2;
+  out.linf = linf;
+  if (data.has_intervals()) {
+    out.intervals_checked = samples * static_cast<std::uint64_t>(data.channels());
+    out.intervals_violated = violated;
+  }
+}
+
 model::Model fit_ls(RationalData& data, const RationalFitOptions& options) {
   const auto r = fit_least_squares(data, options.least_squares);
   const auto& s = r.summary;
@@ -33,14 +47,8 @@ model::Model fit_ls(RationalData& data, const RationalFitOptions& options) {
   out.iterations = s.iterations;
   out.initial_cost = s.reweighted_rss;
   out.final_cost = s.rss;
-  out.seconds = s.seconds;
-  out.samples = s.samples;
-  out.l2 = s.l2;
-  out.linf = s.linf;
-  if (data.has_intervals()) {
-    out.intervals_checked = s.samples * static_cast<std::uint64_t>(data.channels());
-    out.intervals_violated = out.intervals_checked - s.within_intervals;
-  }
+  set_errors(out, data, s.seconds, s.samples, s.l2, s.linf,
+             s.samples * static_cast<std::uint64_t>(data.channels()) - s.within_intervals);
   return m;
 }
 
@@ -58,14 +66,7 @@ model::Model interval_model(RationalData& data, const IntervalFitResult& r, bool
   out.iterations = s.iterations;
   out.initial_cost = std::numeric_limits<double>::quiet_NaN();
   out.final_cost = s.l2 * s.l2 * static_cast<double>(s.samples);
-  out.seconds = s.seconds;
-  out.samples = s.samples;
-  out.l2 = s.l2;
-  out.linf = s.linf;
-  if (data.has_intervals()) {
-    out.intervals_checked = s.samples * static_cast<std::uint64_t>(data.channels());
-    out.intervals_violated = s.violated_intervals;
-  }
+  set_errors(out, data, s.seconds, s.samples, s.l2, s.linf, s.violated_intervals);
   return m;
 }
 

@@ -229,12 +229,7 @@ IntervalFitResult fit_with_table(const BasisTable& table, const std::vector<std:
 }  // namespace
 
 void VerticalSegmentOptions::validate() const {
-  if (numerator_terms < 1)
-    throw UsageError("the numerator needs at least 1 term (np), not " +
-                     std::to_string(numerator_terms));
-  if (denominator_terms < 1)
-    throw UsageError("the denominator needs at least 1 term (nq), not " +
-                     std::to_string(denominator_terms));
+  check_term_counts(numerator_terms, denominator_terms);
   if (!(denominator_floor > 0) || !std::isfinite(denominator_floor))
     throw UsageError("the denominator floor c of q >= c must be a finite number above 0");
   if (initial_samples < 0 || samples_per_round < 0)
