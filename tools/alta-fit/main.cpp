@@ -302,6 +302,7 @@ void finish(alta::cli::Tool& tool, const Options& o, const alta::stream::Header&
       tool.verbose("  " + names[i] + " = " + alta::io::format_double(x[i]));
   }
   alta::model::write_model(model, tool.output_fd());
+  for (const auto& w : s.warnings) tool.warn(w);
   if (!s.converged) {
     if (o.require_convergence)
       throw alta::Error(alta::ExitCode::kNegativeAnswer,

@@ -254,15 +254,21 @@ void measure(const RationalFunction& f, const RationalData& data, int threads,
   struct Part {
     double rss = 0, linf = 0;
     std::uint64_t within = 0;
+    std::vector<std::uint64_t> positive, negative;  // per channel: samples with q > 0, q <= 0
   };
   std::vector<Part> parts(blocks);
   auto run = [&](std::size_t first) {
     std::vector<double> out(static_cast<std::size_t>(f.channels()));
+    std::vector<double> q(out.size());
     for (std::size_t b = first; b < blocks; b += static_cast<std::size_t>(t)) {
       const stream::SampleView v = data.block(b);
       Part& part = parts[b];
+      part.positive.assign(out.size(), 0);
+      part.negative.assign(out.size(), 0);
       for (std::size_t i = 0; i < v.count; ++i) {
         f.evaluate(v.input(i), out.data());
+        f.evaluate_denominators(v.input(i), q.data());
+        for (std::size_t c = 0; c < q.size(); ++c) ++(q[c] > 0 ? part.positive : part.negative)[c];
         const double* y = v.value(i);
         for (int c = 0; c < f.channels(); ++c) {
           const double e = out[static_cast<std::size_t>(c)] - y[c];
@@ -286,6 +292,16 @@ void measure(const RationalFunction& f, const RationalData& data, int threads,
   }
   s.rss = s.linf = 0;
   s.within_intervals = 0;
+  std::vector<std::uint64_t> positive(static_cast<std::size_t>(f.channels()), 0),
+      negative(positive.size(), 0);
+  for (const Part& p : parts)
+    for (std::size_t c = 0; c < p.positive.size(); ++c) {
+      positive[c] += p.positive[c];
+      negative[c] += p.negative[c];
+    }
+  s.denominator_sign_changes = 0;
+  for (std::size_t c = 0; c < positive.size(); ++c)
+    s.denominator_sign_changes += std::min(positive[c], negative[c]);
   for (const Part& p : parts) {
     s.rss += p.rss;
     s.linf = std::isnan(p.linf) || std::isnan(s.linf) ? NAN : std::max(s.linf, p.linf);

@@ -49,6 +49,13 @@ model::Model fit_ls(RationalData& data, const RationalFitOptions& options) {
   out.final_cost = s.rss;
   set_errors(out, data, s.seconds, s.samples, s.l2, s.linf,
              s.samples * static_cast<std::uint64_t>(data.channels()) - s.within_intervals);
+  if (s.denominator_sign_changes > 0)
+    out.warnings.push_back(
+        "the denominator changes sign among the samples (the minority sign at " +
+        std::to_string(s.denominator_sign_changes) + " of " +
+        std::to_string(s.samples * static_cast<std::uint64_t>(data.channels())) +
+        " sample-channel pairs): the function has poles inside the data; try other sizes, or "
+        "rational-qp or rational-dca, which keep q > 0 at the samples");
   return m;
 }
 

@@ -130,6 +130,23 @@ void RationalFunction::evaluate(const double* u, double* out) const {
   }
 }
 
+void RationalFunction::evaluate_denominators(const double* u, double* q) const {
+  thread_local std::vector<double> scratch;
+  const std::size_t d = static_cast<std::size_t>(dim_in_);
+  const std::size_t terms = static_cast<std::size_t>(functions_.size());
+  scratch.resize(d + terms + functions_.workspace_size());
+  double* t = scratch.data();
+  double* phi = t + d;
+  to_unit_box(u, t);
+  functions_.evaluate(t, phi, phi + terms);
+  for (int c = 0; c < channels_; ++c) {
+    const auto b = denominator(c);
+    double sum = 0;
+    for (int j = 0; j < nq_; ++j) sum += b[j] * phi[j];
+    q[c] = sum;
+  }
+}
+
 void RationalFunction::evaluate(const double* inputs, std::size_t count, double* out) const {
   for (std::size_t i = 0; i < count; ++i)
     evaluate(inputs + i * static_cast<std::size_t>(dim_in_),

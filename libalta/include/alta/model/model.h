@@ -67,6 +67,9 @@ struct FitSummary {
   // function's value misses.
   std::uint64_t intervals_checked = 0;
   std::uint64_t intervals_violated = 0;
+  // What the fitter found wrong with its result, for the user (alta-fit
+  // prints them as warnings); not stored in the model file.
+  std::vector<std::string> warnings;
   bool empty() const { return fitter.empty(); }
 };
 

@@ -105,6 +105,9 @@ struct LeastSquaresSummary {
   // Of the data's intervals, if it has any: how many values f_c(u_i) lie
   // within [lower_ic, upper_ic], of samples * channels.
   std::uint64_t within_intervals = 0;
+  // Sample-channel pairs where q_c(u_i) <= 0, with the most frequent sign
+  // of q_c taken as its own: nonzero means a pole among the samples.
+  std::uint64_t denominator_sign_changes = 0;
   double seconds = 0;
 };
 
