@@ -259,16 +259,18 @@ void measure(const RationalFunction& f, const RationalData& data, int threads,
   std::vector<Part> parts(blocks);
   auto run = [&](std::size_t first) {
     std::vector<double> out(static_cast<std::size_t>(f.channels()));
-    std::vector<double> q(out.size());
+    std::vector<double> q(out.size());  // out holds p, then p / q
     for (std::size_t b = first; b < blocks; b += static_cast<std::size_t>(t)) {
       const stream::SampleView v = data.block(b);
       Part& part = parts[b];
       part.positive.assign(out.size(), 0);
       part.negative.assign(out.size(), 0);
       for (std::size_t i = 0; i < v.count; ++i) {
-        f.evaluate(v.input(i), out.data());
-        f.evaluate_denominators(v.input(i), q.data());
-        for (std::size_t c = 0; c < q.size(); ++c) ++(q[c] > 0 ? part.positive : part.negative)[c];
+        f.evaluate_parts(v.input(i), out.data(), q.data());
+        for (std::size_t c = 0; c < q.size(); ++c) {
+          out[c] /= q[c];
+          ++(q[c] > 0 ? part.positive : part.negative)[c];
+        }
         const double* y = v.value(i);
         for (int c = 0; c < f.channels(); ++c) {
           const double e = out[static_cast<std::size_t>(c)] - y[c];

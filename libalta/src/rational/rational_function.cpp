@@ -111,7 +111,7 @@ RationalFunction RationalFunction::for_data(const RationalData& data, Basis basi
                           denominator_terms, std::move(min), std::move(max));
 }
 
-void RationalFunction::evaluate(const double* u, double* out) const {
+void RationalFunction::evaluate_parts(const double* u, double* p, double* q) const {
   thread_local std::vector<double> scratch;
   const std::size_t d = static_cast<std::size_t>(dim_in_);
   const std::size_t terms = static_cast<std::size_t>(functions_.size());
@@ -123,28 +123,19 @@ void RationalFunction::evaluate(const double* u, double* out) const {
   for (int c = 0; c < channels_; ++c) {
     const auto a = numerator(c);
     const auto b = denominator(c);
-    double p = 0, q = 0;
-    for (int i = 0; i < np_; ++i) p += a[i] * phi[i];
-    for (int j = 0; j < nq_; ++j) q += b[j] * phi[j];
-    out[c] = p / q;
+    double pc = 0, qc = 0;
+    for (int i = 0; i < np_; ++i) pc += a[i] * phi[i];
+    for (int j = 0; j < nq_; ++j) qc += b[j] * phi[j];
+    p[c] = pc;
+    q[c] = qc;
   }
 }
 
-void RationalFunction::evaluate_denominators(const double* u, double* q) const {
-  thread_local std::vector<double> scratch;
-  const std::size_t d = static_cast<std::size_t>(dim_in_);
-  const std::size_t terms = static_cast<std::size_t>(functions_.size());
-  scratch.resize(d + terms + functions_.workspace_size());
-  double* t = scratch.data();
-  double* phi = t + d;
-  to_unit_box(u, t);
-  functions_.evaluate(t, phi, phi + terms);
-  for (int c = 0; c < channels_; ++c) {
-    const auto b = denominator(c);
-    double sum = 0;
-    for (int j = 0; j < nq_; ++j) sum += b[j] * phi[j];
-    q[c] = sum;
-  }
+void RationalFunction::evaluate(const double* u, double* out) const {
+  thread_local std::vector<double> q;
+  q.resize(static_cast<std::size_t>(channels_));
+  evaluate_parts(u, out, q.data());
+  for (int c = 0; c < channels_; ++c) out[c] /= q[c];
 }
 
 void RationalFunction::evaluate(const double* inputs, std::size_t count, double* out) const {

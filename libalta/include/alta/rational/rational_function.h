@@ -75,9 +75,10 @@ class RationalFunction {
   // out[c] = f_c(u) for every channel: u holds dim_in() coordinates, out
   // channels() values. Allocates nothing after its first call in a thread.
   void evaluate(const double* u, double* out) const;
-  // q_c(u) for every channel, into q (channels() values): where it is 0 or
-  // changes sign between samples, the function has a pole among them.
-  void evaluate_denominators(const double* u, double* q) const;
+  // p_c(u) and q_c(u) for every channel, into p and q (channels() values
+  // each): evaluate() is their ratio, and where q is 0 or changes sign
+  // between samples the function has a pole among them.
+  void evaluate_parts(const double* u, double* p, double* q) const;
   // The same for `count` samples, sample-major (inputs[i * dim_in() + k]).
   void evaluate(const double* inputs, std::size_t count, double* out) const;
 
