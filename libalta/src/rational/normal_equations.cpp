@@ -52,6 +52,23 @@ PointCost add(const PointCost& x, const PointCost& y) {
   return {x.sum + y.sum, max};
 }
 
+// One sample's factors of its row [s phi_a, -s v phi_b | r] (see the
+// header): linearized s = 1 / |q|, v = y, r = s y; true s = 1 / q, v = f,
+// r = f - y. Adds the sample's true error f - y to cost.
+struct RowFactors {
+  double s, v, r;
+};
+RowFactors row_factors(double p, double q, double y, Linearization kind, PointCost& cost) {
+  const double f = p / q, e = f - y;
+  cost.sum += e * e;
+  cost.max = std::max(cost.max, std::abs(e));
+  if (kind == Linearization::kLinearized) {
+    const double s = 1 / std::abs(q);
+    return {s, y, s * y};
+  }
+  return {1 / q, f, e};
+}
+
 }  // namespace
 
 bool PointCost::finite() const { return std::isfinite(sum) && std::isfinite(max); }
@@ -252,19 +269,14 @@ bool NormalEquations::gram_products(int channel, const double* a, const double* 
     evaluate_piece(lane, piece, shape_.basis_functions(), a, b);
     const stream::SampleView v = data_.block(piece.block);
     for (std::size_t i = 0; i < piece.count; ++i) {
-      const double p = lane.p[i], q = lane.q[i];
-      const double y = v.value(piece.first + i)[channel];
-      const double f = p / q, e = f - y;
-      lane.cost.sum += e * e;
-      lane.cost.max = std::max(lane.cost.max, std::abs(e));
-      const bool linearized = kind == Linearization::kLinearized;
-      const double s = linearized ? 1 / std::abs(q) : 1 / q;
-      const double sv = -s * (linearized ? y : f);
+      const RowFactors k = row_factors(lane.p[i], lane.q[i],
+                                       v.value(piece.first + i)[channel], kind, lane.cost);
+      const double sv = -k.s * k.v;
       double* row = lane.rows.data() + static_cast<Eigen::Index>(i) * (n + 1);
       const double* phi = lane.phi.data() + i;
-      for (int j = 0; j < np_; ++j) row[j] = s * phi[static_cast<std::size_t>(j) * block_];
+      for (int j = 0; j < np_; ++j) row[j] = k.s * phi[static_cast<std::size_t>(j) * block_];
       for (int j = 1; j < nq_; ++j) row[np_ + j - 1] = sv * phi[static_cast<std::size_t>(j) * block_];
-      row[n] = linearized ? s * y : e;
+      row[n] = k.r;
     }
     // One rank-k update per block: a level-3 product, much faster than a
     // rank-one update per sample.
@@ -296,15 +308,8 @@ bool NormalEquations::gram_moments(int channel, const double* a, const double* b
     double* w[Moments::kCount];
     for (int k = 0; k < Moments::kCount; ++k) w[k] = &lane.weights(0, m.column_of[k]);
     for (std::size_t i = 0; i < piece.count; ++i) {
-      const double p = lane.p[i], q = lane.q[i];
-      const double y = v.value(piece.first + i)[channel];
-      const double f = p / q, e = f - y;
-      lane.cost.sum += e * e;
-      lane.cost.max = std::max(lane.cost.max, std::abs(e));
-      const bool linearized = kind == Linearization::kLinearized;
-      const double s = linearized ? 1 / std::abs(q) : 1 / q;
-      const double value = linearized ? y : f;
-      const double r = linearized ? s * y : e;
+      const auto [s, value, r] = row_factors(lane.p[i], lane.q[i],
+                                             v.value(piece.first + i)[channel], kind, lane.cost);
       const double s2 = s * s;
       w[0][i] = s2;
       w[1][i] = s2 * value;
