@@ -44,6 +44,7 @@ _alta() {
       opts="$common -m --model --fitter --metric --max-theta --max-iterations --threads"
       opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
       opts+=" --np --nq --numerator-degree --denominator-degree --basis --raw-coordinates"
+      opts+=" --allow-poles"
       opts+=" --dt --dt-relative --solver --min-denominator --min-terms --max-terms"
       opts+=" --no-progress"
       ;;

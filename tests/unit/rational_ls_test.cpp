@@ -1,10 +1,12 @@
 // rational-ls, the least-squares rational fit (alta::rational).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "alta/error.h"
@@ -289,6 +291,69 @@ TEST(RationalLeastSquares, NoWorseThanThePolynomialOfItsNumerator) {
     std::printf("[ figures  ] gold-metallic-paint slice, np %d: RSS %g (nq 1), %g (nq 20)\n", np,
                 polynomial, rational);
   }
+}
+
+// 1-D data from a function with a pole inside the samples' range, y =
+// 1 / (x - 0.3) + 0.01 sin(7 x): the least-squares rational follows it, pole
+// and all, unless the denominator is kept to one sign at the samples.
+RationalData pole_data() {
+  stream::SampleBlock b(1, 1, false);
+  for (int i = 0; i < 200; ++i) {
+    const double x = -1 + 2 * (i + 0.5) / 200, y = 1 / (x - 0.3) + 0.01 * std::sin(7 * x);
+    b.push_back(&x, &y);
+  }
+  return RationalData::from_samples(unknown_input(1, 1), b);
+}
+
+// Samples where f's denominator is <= 0 and > 0, from evaluate_parts.
+std::pair<int, int> denominator_signs(const RationalFunction& f, const RationalData& data) {
+  std::pair<int, int> signs{0, 0};
+  for (std::size_t k = 0; k < data.block_count(); ++k) {
+    const stream::SampleView v = data.block(k);
+    for (std::size_t i = 0; i < v.count; ++i) {
+      double p, q;
+      f.evaluate_parts(v.input(i), &p, &q);
+      ++(q > 0 ? signs.second : signs.first);
+    }
+  }
+  return signs;
+}
+
+TEST(RationalLeastSquares, KeepsTheDenominatorsSignAtTheSamplesUnlessAllowedPoles) {
+  const RationalData data = pole_data();
+  LeastSquaresOptions o;
+  o.numerator_terms = 3;
+  o.denominator_terms = 3;
+  LeastSquaresOptions allow = o;
+  allow.keep_denominator_sign = false;
+  const auto poles = fit_least_squares(data, allow);
+  const auto [poles_neg, poles_pos] = denominator_signs(poles.function, data);
+  EXPECT_GT(std::min(poles_neg, poles_pos), 0);
+  EXPECT_EQ(poles.summary.denominator_sign_changes,
+            static_cast<std::uint64_t>(std::min(poles_neg, poles_pos)));
+  EXPECT_LT(poles.summary.l2, 0.02);  // it follows the pole
+
+  const auto kept = fit_least_squares(data, o);
+  const auto [kept_neg, kept_pos] = denominator_signs(kept.function, data);
+  EXPECT_EQ(std::min(kept_neg, kept_pos), 0);
+  EXPECT_EQ(kept.summary.denominator_sign_changes, 0u);
+  EXPECT_NE(kept.summary.termination.find("refined again keeping q's sign"), std::string::npos)
+      << kept.summary.termination;
+  // The polynomial of the same numerator is one of its candidates.
+  LeastSquaresOptions polynomial = o;
+  polynomial.denominator_terms = 1;
+  EXPECT_LE(kept.summary.rss, fit_least_squares(data, polynomial).summary.rss * (1 + 1e-12));
+  EXPECT_GT(kept.summary.rss, poles.summary.rss);
+
+  // From a start with poles, the refinement does not add to them: perturbed
+  // so that it has steps to take.
+  RationalFunction start = poles.function;
+  start.numerator(0)[0] *= 1.1;
+  const auto before = denominator_signs(start, data);
+  const auto s = refine_least_squares(start, data, o);
+  const auto after = denominator_signs(start, data);
+  EXPECT_GT(s.refinement_iterations, 0);
+  EXPECT_LE(std::min(after.first, after.second), std::min(before.first, before.second));
 }
 
 }  // namespace

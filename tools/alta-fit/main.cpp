@@ -29,6 +29,7 @@ struct Options {
   alta::rational::RationalFitOptions rational;
   std::string basis = "chebyshev";
   bool raw_coordinates = false;
+  bool allow_poles = false;
   double dt_relative = -1;
 };
 
@@ -41,7 +42,7 @@ const std::vector<std::string> kRationalOnly{"--np", "--nq", "--numerator-degree
                                              "--denominator-degree", "--basis",
                                              "--raw-coordinates", "--dt", "--dt-relative",
                                              "--solver", "--min-denominator", "--min-terms",
-                                             "--max-terms"};
+                                             "--max-terms", "--allow-poles"};
 
 void add_options(CLI::App& app, Options& o) {
   app.add_option("-m,--model", o.model,
@@ -99,6 +100,9 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("--raw-coordinates", o.raw_coordinates,
                "Rational fitters: polynomials of the coordinates as they are, not mapped from "
                "the data's box to [-1, 1]");
+  app.add_flag("--allow-poles", o.allow_poles,
+               "rational-ls: let the denominator change sign among the samples (by default "
+               "it keeps q of one sign at them)");
   app.add_option("--dt", o.rational.dt,
                  "Rational fitters: give every sample the interval value +- DT")
       ->type_name("DT");
@@ -186,6 +190,10 @@ void run_rational(alta::cli::Tool& tool, Options& o) {
   for (const char* flag : {"--min-terms", "--max-terms"})
     if (!parallel && tool.app().count(flag))
       throw alta::UsageError(std::string(flag) + " applies to rational-parallel only");
+  if (o.allow_poles && ro.fitter != "rational-ls")
+    throw alta::UsageError("--allow-poles applies to rational-ls only: the interval fitters "
+                           "keep q >= --min-denominator at the samples");
+  ls.keep_denominator_sign = !o.allow_poles;
   ro.validate();
   alta::rational::RationalData data;
   if (!data.read(tool.input_stream()))

@@ -87,21 +87,37 @@ struct ChannelOutcome {
   std::string termination;
 };
 
+// The best point of some kind seen so far, and its cost.
+struct Candidate {
+  std::optional<Point> point;
+  PointCost cost;
+  // Takes (p, c) when it is better; says whether it is better by more than
+  // the fraction `gain`.
+  bool offer(const Point& p, const PointCost& c, double gain = 0) {
+    if (!c.finite() || (point && !(c.sum < cost.sum))) return false;
+    const bool enough = !point || c.sum < (1 - gain) * cost.sum;
+    point = p;
+    cost = c;
+    return enough;
+  }
+};
+
 // Stages 1 and 2: linearized solves, reweighted by the last q, while they
-// lower the true cost enough. Leaves the best point found in `point`.
-void reweight(NormalEquations& equations, int channel, int max_solves, Point& point,
-              PointCost& cost, ChannelOutcome& out) {
+// lower the true cost enough. Offers every solve to `best`, and those
+// whose q keeps one sign at the samples to `one_sign` too (when it is
+// given); both also get the polynomial fit (q = 1).
+void reweight(NormalEquations& equations, int channel, const LeastSquaresOptions& options,
+              const Point& start, Candidate& best, Candidate* one_sign, ChannelOutcome& out) {
   Eigen::MatrixXd g;
   PointCost at_current;
-  Point trial = point;
-  bool have_best = false;
-  // The polynomial fit (q = 1), from the numerator's block of the first
-  // system, whose rows are then those of p - y: a start the refinement can
-  // only improve on, where a reweighted solve may have put a pole between
-  // the samples (larger sizes then ended worse than smaller ones).
+  Point trial = start;
+  // The polynomial fit, from the numerator's block of the first system,
+  // whose rows are then those of p - y: a start the refinement can only
+  // improve on, where a reweighted solve may have put a pole between the
+  // samples (larger sizes then ended worse than smaller ones).
   std::optional<Point> polynomial;
   PointCost polynomial_cost;
-  for (int k = 0; k < max_solves; ++k) {
+  for (int k = 0; k < options.reweighting_iterations; ++k) {
     if (!equations.gram(channel, trial.a.data(), trial.b.data(), Linearization::kLinearized, g,
                         at_current))
       break;
@@ -121,27 +137,36 @@ void reweight(NormalEquations& equations, int channel, int max_solves, Point& po
     trial.set(solve_linearized(g));
     ++out.reweighting;
     const PointCost c = equations.cost(channel, trial.a.data(), trial.b.data());
-    if (std::getenv("ALTA_RATIONAL_TRACE")) std::fprintf(stderr, "sk %d: cost %.12g\n", k, c.sum);
+    if (std::getenv("ALTA_RATIONAL_TRACE"))
+      std::fprintf(stderr, "sk %d: cost %.12g, sign changes %llu\n", k, c.sum,
+                   static_cast<unsigned long long>(c.sign_changes()));
     if (!c.finite()) break;
-    const bool better = !have_best || c.sum < cost.sum;
-    const bool enough = !have_best || c.sum < (1 - kReweightingGain) * cost.sum;
-    if (better) {
-      point = trial;
-      cost = c;
-      have_best = true;
-    }
+    // Go on while either kind of candidate gains enough: a solve with a
+    // pole among the samples may weigh the next one into one without.
+    bool enough = best.offer(trial, c, kReweightingGain);
+    if (one_sign && c.sign_changes() == 0)
+      enough = one_sign->offer(trial, c, kReweightingGain) || enough;
     if (!enough || c.sum == 0) break;
   }
-  if (!have_best) cost = equations.cost(channel, point.a.data(), point.b.data());
-  if (polynomial && polynomial_cost.finite() && !(cost.finite() && cost.sum <= polynomial_cost.sum)) {
-    point = *polynomial;
-    cost = polynomial_cost;
+  if (polynomial) {
+    best.offer(*polynomial, polynomial_cost);
+    if (one_sign) one_sign->offer(*polynomial, polynomial_cost);
+  }
+  // q = 1 and p = 0 (nq = 1, or the first system was not finite).
+  if (!best.point) {
+    const PointCost c = equations.cost(channel, start.a.data(), start.b.data());
+    best.point = start;
+    best.cost = c;
   }
 }
 
-// Stage 3: Levenberg-Marquardt on the true residuals, from `point`.
+// Stage 3: Levenberg-Marquardt on the true residuals, from `point`. With
+// keep_sign, no step gives q's minority sign to more samples than it has
+// already (none, from a start without poles among the samples). Offers
+// every accepted point whose q keeps one sign to `one_sign`, when given.
 void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& options,
-            Point& point, PointCost& cost, ChannelOutcome& out) {
+            bool keep_sign, Point& point, PointCost& cost, ChannelOutcome& out,
+            Candidate* one_sign) {
   const int n = equations.unknowns();
   Eigen::MatrixXd g, trial_g;
   if (!equations.gram(channel, point.a.data(), point.b.data(), Linearization::kTrue, g, cost)) {
@@ -190,7 +215,8 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
     if (std::getenv("ALTA_RATIONAL_TRACE"))
       std::fprintf(stderr, "lm %d: cost %.12g trial %.12g mu %.3g predicted %.3g%s\n", it,
                    cost.sum, c.sum, mu, predicted, with_gram ? " (with gram)" : "");
-    last_accepted = finite && c.finite() && c.sum < cost.sum;
+    const bool adds_poles = keep_sign && finite && c.sign_changes() > cost.sign_changes();
+    last_accepted = finite && c.finite() && c.sum < cost.sum && !adds_poles;
     if (!last_accepted) {
       mu *= nu;
       nu *= 2;
@@ -209,6 +235,7 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
     x += step;
     point = trial;
     cost = c;
+    if (one_sign && c.sign_changes() == 0) one_sign->offer(point, cost);
     if (c.sum == 0 || decrease <= options.tolerance || small_step) {
       out.converged = true;
       out.termination = c.sum == 0 ? "exact fit"
@@ -331,14 +358,42 @@ LeastSquaresSummary run(RationalFunction& f, const RationalData& data,
     }
     ChannelOutcome out;
     PointCost cost;
-    if (linear_stages) reweight(equations, c, options.reweighting_iterations, point, cost, out);
-    else cost = equations.cost(c, point.a.data(), point.b.data());
-    s.reweighted_rss += cost.sum;
-    if (options.max_iterations > 0) {
-      refine(equations, c, options, point, cost, out);
+    // From the linear stages the refinement may pass through poles (one
+    // that crosses the samples on its way out of the box): its result
+    // stands when it ends without one. Else the channel is refined again,
+    // keeping q's sign, from the best point without poles among the
+    // samples that either stage met. From a given start
+    // (refine_least_squares) no step adds poles.
+    Candidate one_sign;
+    Candidate* track = options.keep_denominator_sign && linear_stages ? &one_sign : nullptr;
+    if (linear_stages) {
+      Candidate best;
+      reweight(equations, c, options, point, best, track, out);
+      point = *best.point;
+      cost = best.cost;
     } else {
-      out.converged = true;
-      out.termination = "no refinement asked for";
+      cost = equations.cost(c, point.a.data(), point.b.data());
+    }
+    s.reweighted_rss += cost.sum;
+    auto refine_or_not = [&](bool keep_sign, ChannelOutcome& o, Candidate* offers) {
+      if (options.max_iterations > 0) {
+        refine(equations, c, options, keep_sign, point, cost, o, offers);
+      } else {
+        o.converged = true;
+        o.termination = "no refinement asked for";
+      }
+    };
+    refine_or_not(options.keep_denominator_sign && !linear_stages, out, track);
+    if (track && cost.sign_changes() > 0 && one_sign.point) {
+      point = *one_sign.point;
+      cost = one_sign.cost;
+      ChannelOutcome again;
+      refine_or_not(true, again, nullptr);
+      out.refinement += again.refinement;
+      out.converged = again.converged;
+      out.termination =
+          "the first refinement ended with poles among the samples; refined again keeping q's "
+          "sign at the samples: " + again.termination;
     }
     std::copy(point.a.begin(), point.a.end(), a.begin());
     std::copy(point.b.begin(), point.b.end(), b.begin());

@@ -49,7 +49,7 @@ std::vector<std::pair<int, double>> product_1d(Basis basis, int a, int b) {
 PointCost add(const PointCost& x, const PointCost& y) {
   // Comparisons drop NaN: keep it.
   const double max = std::isnan(x.max) || std::isnan(y.max) ? NAN : std::max(x.max, y.max);
-  return {x.sum + y.sum, max};
+  return {x.sum + y.sum, max, x.samples + y.samples, x.nonpositive + y.nonpositive};
 }
 
 // One sample's factors of its row [s phi_a, -s v phi_b | r] (see the
@@ -58,10 +58,18 @@ PointCost add(const PointCost& x, const PointCost& y) {
 struct RowFactors {
   double s, v, r;
 };
-RowFactors row_factors(double p, double q, double y, Linearization kind, PointCost& cost) {
+// One sample's share of the cost at a point; returns f = p / q.
+double add_to_cost(double p, double q, double y, PointCost& cost) {
   const double f = p / q, e = f - y;
   cost.sum += e * e;
   cost.max = std::max(cost.max, std::abs(e));
+  ++cost.samples;
+  cost.nonpositive += !(q > 0);
+  return f;
+}
+
+RowFactors row_factors(double p, double q, double y, Linearization kind, PointCost& cost) {
+  const double f = add_to_cost(p, q, y, cost), e = f - y;
   if (kind == Linearization::kLinearized) {
     const double s = 1 / std::abs(q);
     return {s, y, s * y};
@@ -369,11 +377,8 @@ PointCost NormalEquations::cost(int channel, const double* a, const double* b) {
   for_each_lane(lanes, [&](Lane& lane, const Piece& piece) {
     evaluate_piece(lane, piece, shape_.basis_functions(), a, b);
     const stream::SampleView v = data_.block(piece.block);
-    for (std::size_t i = 0; i < piece.count; ++i) {
-      const double e = lane.p[i] / lane.q[i] - v.value(piece.first + i)[channel];
-      lane.cost.sum += e * e;
-      lane.cost.max = std::max(lane.cost.max, std::abs(e));
-    }
+    for (std::size_t i = 0; i < piece.count; ++i)
+      add_to_cost(lane.p[i], lane.q[i], v.value(piece.first + i)[channel], lane.cost);
   });
   PointCost total;
   for (const Lane& lane : lanes) total = add(total, lane.cost);

@@ -37,7 +37,9 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -49,11 +51,18 @@ namespace alta::rational {
 
 enum class Linearization { kLinearized, kTrue };
 
-// The true errors at a point: sum of squares and largest magnitude.
+// The true errors at a point: sum of squares and largest magnitude; and
+// how many samples it has, and at how many of them the denominator is not
+// positive.
 struct PointCost {
   double sum = 0;
   double max = 0;
+  std::uint64_t samples = 0, nonpositive = 0;
   bool finite() const;
+  // Samples where q has the sign it has at fewer of them: 0 when q keeps
+  // one sign at the samples (f = p / q = -p / -q), else a pole lies
+  // between some of them.
+  std::uint64_t sign_changes() const { return std::min(nonpositive, samples - nonpositive); }
 };
 
 class NormalEquations {

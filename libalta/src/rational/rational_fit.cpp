@@ -54,8 +54,10 @@ model::Model fit_ls(RationalData& data, const RationalFitOptions& options) {
         "the denominator changes sign among the samples (the minority sign at " +
         std::to_string(s.denominator_sign_changes) + " of " +
         std::to_string(s.samples * static_cast<std::uint64_t>(data.channels())) +
-        " sample-channel pairs): the function has poles inside the data; try other sizes, or "
-        "rational-qp or rational-dca, which keep q > 0 at the samples");
+        " sample-channel pairs): the function has poles inside the data" +
+        std::string(options.least_squares.keep_denominator_sign
+                        ? ""
+                        : "; without --allow-poles rational-ls keeps q of one sign at the samples"));
   return m;
 }
 

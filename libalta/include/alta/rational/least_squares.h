@@ -20,6 +20,9 @@
 //     that the result is a true least-squares optimum, not the reweighting's
 //     fixed point.
 //
+// By default the result has no pole among the samples: q keeps one sign at
+// them (see LeastSquaresOptions::keep_denominator_sign).
+//
 // Memory stays bounded whatever the number of samples: every stage sees the
 // data only through normal equations (Gram matrices of the design [J r]),
 // accumulated blockwise, a few hundred samples at a time, from basis values
@@ -77,6 +80,18 @@ struct LeastSquaresOptions {
   // this fraction, or changes the coefficients by less than this fraction
   // of their norm.
   double tolerance = 1e-10;
+  // Keep q of one sign at the samples (q > 0 at all of them, or q < 0:
+  // p / q = -p / -q). Without it the least-squares optimum can put poles
+  // among the samples (q changes sign between neighbours, and the function
+  // passes through infinity there), which lowers the cost at the samples
+  // and ruins the function between them. With it, a channel whose
+  // refinement ends with such poles is refined again from the best point
+  // without them that the stages met (the polynomial fit, q = 1, at worst),
+  // rejecting every step that would give q's minority sign to a sample.
+  // refine_least_squares, with it, rejects the steps that give the
+  // minority sign to more samples than at its start. False is the plain
+  // least-squares problem (alta-fit --allow-poles).
+  bool keep_denominator_sign = true;
   int threads = 2;
   GramMethod gram_method = GramMethod::kAuto;
 
@@ -123,7 +138,8 @@ LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquare
 
 // Runs the refinement only (stage 3), from function's coefficients, which
 // it replaces; the basis, sizes and box are the function's, and of options
-// only the iteration limit, tolerance and threads count. Each channel's
+// only the iteration limit, tolerance, keep_denominator_sign and threads
+// count. Each channel's
 // denominator is first normalized to b_0 = 1 (a channel whose b_0 is 0 is
 // refined from p = 0, q = 1). Throws DataError when function does not fit
 // the data's dimensions.
