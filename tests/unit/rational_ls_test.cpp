@@ -214,6 +214,53 @@ TEST(RationalLeastSquares, TheNumberOfThreadsDoesNotChangeABit) {
   }
 }
 
+// Channel c of data, as data of its own.
+RationalData one_channel(const RationalData& data, int c) {
+  stream::SampleBlock b(data.dim_in(), 1, false);
+  for (std::size_t k = 0; k < data.block_count(); ++k) {
+    const stream::SampleView v = data.block(k);
+    for (std::size_t i = 0; i < v.count; ++i) b.push_back(v.input(i), v.value(i) + c);
+  }
+  return RationalData::from_samples(unknown_input(data.dim_in(), 1), b);
+}
+
+// The channels are fitted side by side, each pass over the data serving all
+// of them: what each gets is what it gets alone, bit for bit, in as many
+// passes as the channel that needs the most, with either way of summing the
+// Gram matrices (which agree to rounding).
+TEST(RationalLeastSquares, ChannelsSharePassesAndGetWhatTheyGetAlone) {
+  const auto points = points_3d(3000, 11);
+  const RationalFunction truth = known_function(Basis::kChebyshev, points, 3, 20, 10, 12);
+  const RationalData data = sample(truth, points, 1e-2);
+  for (GramMethod method : {GramMethod::kProducts, GramMethod::kMoments}) {
+    LeastSquaresOptions o;
+    o.numerator_terms = 20;
+    o.denominator_terms = 10;
+    o.gram_method = method;
+    const auto all = fit_least_squares(data, o);
+    int most_passes = 0, iterations = 0;
+    for (int c = 0; c < 3; ++c) {
+      const auto alone = fit_least_squares(one_channel(data, c), o);
+      most_passes = std::max(most_passes, alone.summary.passes);
+      iterations += alone.summary.iterations;
+      for (int i = 0; i < 20; ++i)
+        EXPECT_EQ(all.function.numerator(c)[i], alone.function.numerator(0)[i]) << c;
+      for (int j = 0; j < 10; ++j)
+        EXPECT_EQ(all.function.denominator(c)[j], alone.function.denominator(0)[j]) << c;
+    }
+    EXPECT_EQ(all.summary.iterations, iterations);
+    EXPECT_EQ(all.summary.passes, most_passes);  // each count has measure()'s pass
+  }
+  LeastSquaresOptions o;
+  o.numerator_terms = 20;
+  o.denominator_terms = 10;
+  o.gram_method = GramMethod::kProducts;
+  const auto products = fit_least_squares(data, o);
+  o.gram_method = GramMethod::kMoments;
+  const auto moments = fit_least_squares(data, o);
+  EXPECT_NEAR(moments.summary.rss, products.summary.rss, 1e-9 * products.summary.rss);
+}
+
 TEST(RationalLeastSquares, CountsTheValuesWithinTheirIntervals) {
   const auto points = points_3d(500, 8);
   const RationalFunction truth = known_function(Basis::kChebyshev, points, 1, 10, 4, 9);

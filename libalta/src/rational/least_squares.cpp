@@ -340,63 +340,82 @@ void measure(const RationalFunction& f, const RationalData& data, int threads,
   s.l2 = data.count() ? std::sqrt(s.rss / static_cast<double>(data.count())) : 0;
 }
 
-// Runs the stages on every channel of f, from f's coefficients.
+// Runs the stages on channel c of f, from f's coefficients (which it does
+// not change: the result is in `point`).
+ChannelOutcome fit_channel(NormalEquations& equations, const RationalFunction& f, int c,
+                           const LeastSquaresOptions& options, bool linear_stages, Point& point,
+                           double& start_cost) {
+  const auto a = f.numerator(c);
+  const auto b = f.denominator(c);
+  if (!linear_stages && b[0] != 0) {
+    for (std::size_t i = 0; i < a.size(); ++i) point.a[i] = a[i] / b[0];
+    for (std::size_t j = 1; j < b.size(); ++j) point.b[j] = b[j] / b[0];
+  }
+  ChannelOutcome out;
+  PointCost cost;
+  // From the linear stages the refinement may pass through poles (one that
+  // crosses the samples on its way out of the box): its result stands when
+  // it ends without one. Else the channel is refined again, keeping q's
+  // sign, from the best point without poles among the samples that either
+  // stage met. From a given start (refine_least_squares) no step adds
+  // poles.
+  Candidate one_sign;
+  Candidate* track = options.keep_denominator_sign && linear_stages ? &one_sign : nullptr;
+  if (linear_stages) {
+    Candidate best;
+    reweight(equations, c, options, point, best, track, out);
+    point = *best.point;
+    cost = best.cost;
+  } else {
+    cost = equations.cost(c, point.a.data(), point.b.data());
+  }
+  start_cost = cost.sum;
+  auto refine_or_not = [&](bool keep_sign, ChannelOutcome& o, Candidate* offers) {
+    if (options.max_iterations > 0) {
+      refine(equations, c, options, keep_sign, point, cost, o, offers);
+    } else {
+      o.converged = true;
+      o.termination = "no refinement asked for";
+    }
+  };
+  refine_or_not(options.keep_denominator_sign && !linear_stages, out, track);
+  if (track && cost.sign_changes() > 0 && one_sign.point) {
+    point = *one_sign.point;
+    cost = one_sign.cost;
+    ChannelOutcome again;
+    refine_or_not(true, again, nullptr);
+    out.refinement += again.refinement;
+    out.converged = again.converged;
+    out.termination =
+        "the first refinement ended with poles among the samples; refined again keeping q's "
+        "sign at the samples: " + again.termination;
+  }
+  return out;
+}
+
+// Runs the stages on every channel of f, from f's coefficients, the
+// channels side by side so that each pass over the data serves them all.
 LeastSquaresSummary run(RationalFunction& f, const RationalData& data,
                         const LeastSquaresOptions& options, bool linear_stages) {
   const auto start = std::chrono::steady_clock::now();
   LeastSquaresSummary s;
   NormalEquations equations(data, f, options.threads, options.gram_method);
+  const auto channels = static_cast<std::size_t>(f.channels());
+  std::vector<Point> points(channels, Point(f.numerator_terms(), f.denominator_terms()));
+  std::vector<ChannelOutcome> outcomes(channels);
+  std::vector<double> start_costs(channels, 0.0);
+  equations.for_each_channel(f.channels(), [&](int c) {
+    const auto k = static_cast<std::size_t>(c);
+    outcomes[k] = fit_channel(equations, f, c, options, linear_stages, points[k], start_costs[k]);
+  });
   std::vector<std::string> terminations;
   bool all_converged = true;
-  for (int c = 0; c < f.channels(); ++c) {
-    Point point(f.numerator_terms(), f.denominator_terms());
-    const auto a = f.numerator(c);
-    const auto b = f.denominator(c);
-    if (!linear_stages && b[0] != 0) {
-      for (std::size_t i = 0; i < a.size(); ++i) point.a[i] = a[i] / b[0];
-      for (std::size_t j = 1; j < b.size(); ++j) point.b[j] = b[j] / b[0];
-    }
-    ChannelOutcome out;
-    PointCost cost;
-    // From the linear stages the refinement may pass through poles (one
-    // that crosses the samples on its way out of the box): its result
-    // stands when it ends without one. Else the channel is refined again,
-    // keeping q's sign, from the best point without poles among the
-    // samples that either stage met. From a given start
-    // (refine_least_squares) no step adds poles.
-    Candidate one_sign;
-    Candidate* track = options.keep_denominator_sign && linear_stages ? &one_sign : nullptr;
-    if (linear_stages) {
-      Candidate best;
-      reweight(equations, c, options, point, best, track, out);
-      point = *best.point;
-      cost = best.cost;
-    } else {
-      cost = equations.cost(c, point.a.data(), point.b.data());
-    }
-    s.reweighted_rss += cost.sum;
-    auto refine_or_not = [&](bool keep_sign, ChannelOutcome& o, Candidate* offers) {
-      if (options.max_iterations > 0) {
-        refine(equations, c, options, keep_sign, point, cost, o, offers);
-      } else {
-        o.converged = true;
-        o.termination = "no refinement asked for";
-      }
-    };
-    refine_or_not(options.keep_denominator_sign && !linear_stages, out, track);
-    if (track && cost.sign_changes() > 0 && one_sign.point) {
-      point = *one_sign.point;
-      cost = one_sign.cost;
-      ChannelOutcome again;
-      refine_or_not(true, again, nullptr);
-      out.refinement += again.refinement;
-      out.converged = again.converged;
-      out.termination =
-          "the first refinement ended with poles among the samples; refined again keeping q's "
-          "sign at the samples: " + again.termination;
-    }
-    std::copy(point.a.begin(), point.a.end(), a.begin());
-    std::copy(point.b.begin(), point.b.end(), b.begin());
+  for (std::size_t c = 0; c < channels; ++c) {
+    const auto& point = points[c];
+    std::copy(point.a.begin(), point.a.end(), f.numerator(static_cast<int>(c)).begin());
+    std::copy(point.b.begin(), point.b.end(), f.denominator(static_cast<int>(c)).begin());
+    const ChannelOutcome& out = outcomes[c];
+    s.reweighted_rss += start_costs[c];
     s.reweighting_iterations += out.reweighting;
     s.refinement_iterations += out.refinement;
     all_converged = all_converged && out.converged;

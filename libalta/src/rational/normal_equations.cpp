@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <numeric>
 #include <thread>
 #include <utility>
@@ -176,17 +179,92 @@ std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
   return m;
 }
 
-// One partial sum and the scratch of whoever fills it.
+// One lane's scratch, and its partial sums of every request of a pass.
 struct NormalEquations::Lane {
   std::vector<double> t, phi, workspace, p, q;
+  RowMajor rows;            // products: block_ x (unknowns + 1)
+  Eigen::MatrixXd weights;  // moments: block_ x kCount, as Moments' columns
+  struct Sums {
+    PointCost cost;
+    Eigen::MatrixXd gram;  // products
+    Eigen::MatrixXd sums;  // moments, as Moments' columns
+    double rr = 0;         // moments: sum r^2
+  };
+  std::vector<Sums> slots;  // one per request
+};
+
+// What a channel asks of a pass, and what the pass gives back.
+struct NormalEquations::Request {
+  bool gram = false;  // else the cost alone
+  int channel = 0;
+  const double* a = nullptr;
+  const double* b = nullptr;
+  Linearization kind = Linearization::kTrue;
+  Eigen::MatrixXd* g = nullptr;
   PointCost cost;
-  // products
-  Eigen::MatrixXd gram;
-  RowMajor rows;  // block_ x (unknowns + 1)
-  // moments: their weights at the block's samples and their sums, as
-  // Moments' columns; sum r^2
-  Eigen::MatrixXd weights, sums;
-  double rr = 0;
+};
+
+// The channels' meeting point: requests wait until every channel still
+// fitting has made one, and the last to arrive runs the pass for all.
+// Between passes at most `threads` channels compute (their solves).
+class NormalEquations::Rendezvous {
+ public:
+  Rendezvous(int channels, int threads) : active_(channels), threads_(threads) {}
+
+  void start() {
+    std::unique_lock lock(mutex_);
+    take_turn(lock);
+  }
+
+  void submit(NormalEquations& equations, Request& request) {
+    std::unique_lock lock(mutex_);
+    pending_.push_back(&request);
+    --computing_;
+    if (static_cast<int>(pending_.size()) == active_) {
+      run(equations);
+    } else {
+      cv_.notify_all();  // a turn to compute is free
+      const std::uint64_t round = round_;
+      cv_.wait(lock, [&] { return round_ != round; });
+    }
+    take_turn(lock);  // leave() gives it back, however the channel ends
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+  void leave(NormalEquations& equations) {
+    std::unique_lock lock(mutex_);
+    --active_;
+    --computing_;
+    if (!pending_.empty() && static_cast<int>(pending_.size()) == active_) run(equations);
+    else cv_.notify_all();
+  }
+
+ private:
+  void take_turn(std::unique_lock<std::mutex>& lock) {
+    cv_.wait(lock, [&] { return computing_ < threads_; });
+    ++computing_;
+  }
+  // With the lock held: every other channel is waiting.
+  void run(NormalEquations& equations) {
+    std::vector<Request*> batch;
+    std::swap(batch, pending_);
+    std::sort(batch.begin(), batch.end(),
+              [](const Request* x, const Request* y) { return x->channel < y->channel; });
+    try {
+      equations.pass(batch);
+    } catch (...) {
+      failure_ = std::current_exception();
+    }
+    ++round_;
+    cv_.notify_all();
+  }
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<Request*> pending_;
+  int active_, threads_, computing_ = 0;
+  std::uint64_t round_ = 0;
+  std::exception_ptr failure_;
 };
 
 NormalEquations::NormalEquations(const RationalData& data, const RationalFunction& shape,
@@ -207,31 +285,106 @@ NormalEquations::NormalEquations(const RationalData& data, const RationalFunctio
 
 NormalEquations::~NormalEquations() = default;
 
-template <class Fn>
-void NormalEquations::for_each_lane(std::vector<Lane>& lanes, Fn&& fn) {
+void NormalEquations::for_each_channel(int channels, const std::function<void(int)>& fit) {
+  if (channels <= 1) {
+    for (int c = 0; c < channels; ++c) fit(c);
+    return;
+  }
+  rendezvous_ = std::make_unique<Rendezvous>(channels, threads_);
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(channels));
+  {
+    std::vector<std::jthread> pool;
+    for (int c = 0; c < channels; ++c)
+      pool.emplace_back([&, c] {
+        rendezvous_->start();
+        try {
+          fit(c);
+        } catch (...) {
+          errors[static_cast<std::size_t>(c)] = std::current_exception();
+        }
+        rendezvous_->leave(*this);
+      });
+  }
+  rendezvous_.reset();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+void NormalEquations::submit(Request& request) {
+  if (rendezvous_) rendezvous_->submit(*this, request);
+  else pass({&request});
+}
+
+bool NormalEquations::gram(int channel, const double* a, const double* b, Linearization kind,
+                           Eigen::MatrixXd& g, PointCost& cost) {
+  Request r;
+  r.gram = true;
+  r.channel = channel;
+  r.a = a;
+  r.b = b;
+  r.kind = kind;
+  r.g = &g;
+  submit(r);
+  cost = r.cost;
+  return cost.finite() && g.allFinite();
+}
+
+PointCost NormalEquations::cost(int channel, const double* a, const double* b) {
+  Request r;
+  r.channel = channel;
+  r.a = a;
+  r.b = b;
+  submit(r);
+  return r.cost;
+}
+
+void NormalEquations::pass(const std::vector<Request*>& requests) {
   ++passes_;
+  bool any_gram = false;
+  for (const Request* r : requests) any_gram = any_gram || r->gram;
+  // The moments' basis begins with the shape's terms, in the same order.
+  const BasisFunctions& functions =
+      moments_ && any_gram ? moments_->functions : shape_.basis_functions();
+  std::vector<Lane> lanes(kLanes);
+  for (Lane& lane : lanes) lane.slots.resize(requests.size());
   auto run = [&](int first_lane) {
     for (int l = first_lane; l < kLanes; l += threads_) {
       Lane& lane = lanes[static_cast<std::size_t>(l)];
-      for (std::size_t w = static_cast<std::size_t>(l); w < pieces_.size(); w += kLanes)
-        fn(lane, pieces_[w]);
+      for (std::size_t w = static_cast<std::size_t>(l); w < pieces_.size(); w += kLanes) {
+        const Piece& piece = pieces_[w];
+        evaluate_basis(lane, piece, functions);
+        for (std::size_t k = 0; k < requests.size(); ++k) {
+          const Request& r = *requests[k];
+          evaluate_parts(lane, r.a, r.b);
+          if (!r.gram) add_cost(lane, piece, r, k);
+          else if (moments_) add_moments(lane, piece, r, k);
+          else add_products(lane, piece, r, k);
+        }
+      }
     }
   };
-  std::vector<std::jthread> pool;
-  for (int k = 1; k < threads_; ++k) pool.emplace_back(run, k);
-  run(0);
+  {
+    std::vector<std::jthread> pool;
+    for (int k = 1; k < threads_; ++k) pool.emplace_back(run, k);
+    run(0);
+  }
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    Request& r = *requests[k];
+    r.cost = {};
+    for (const Lane& lane : lanes) r.cost = add(r.cost, lane.slots[k].cost);
+    if (!r.gram) continue;
+    if (moments_) finish_moments(lanes, k, r);
+    else finish_products(lanes, k, r);
+  }
 }
 
-void NormalEquations::evaluate_piece(Lane& lane, const Piece& piece,
-                                     const BasisFunctions& functions, const double* a,
-                                     const double* b) const {
+void NormalEquations::evaluate_basis(Lane& lane, const Piece& piece,
+                                     const BasisFunctions& functions) const {
   const std::size_t d = static_cast<std::size_t>(shape_.dim_in());
   const std::size_t terms = static_cast<std::size_t>(functions.size());
   lane.t.resize(d * block_);
   lane.phi.resize(terms * block_);
   lane.workspace.resize(functions.batch_workspace_size(block_));
-  lane.p.resize(block_);
-  lane.q.resize(block_);
   const stream::SampleView v = data_.block(piece.block);
   double u[stream::kMaxDimIn];
   for (std::size_t i = 0; i < block_; ++i) {
@@ -240,7 +393,12 @@ void NormalEquations::evaluate_piece(Lane& lane, const Piece& piece,
     for (std::size_t k = 0; k < d; ++k) lane.t[k * block_ + i] = u[k];
   }
   functions.evaluate_batch(lane.t.data(), block_, lane.phi.data(), lane.workspace.data());
-  // p and q, eight samples at a time so that their sums stay in registers.
+}
+
+void NormalEquations::evaluate_parts(Lane& lane, const double* a, const double* b) const {
+  lane.p.resize(block_);
+  lane.q.resize(block_);
+  // Eight samples at a time, so that their sums stay in registers.
   constexpr std::size_t kStrip = 8;
   static_assert(kProductBlock % kStrip == 0 && kMomentBlock % kStrip == 0);
   const int terms_pq = std::max(np_, nq_);
@@ -259,101 +417,104 @@ void NormalEquations::evaluate_piece(Lane& lane, const Piece& piece,
   }
 }
 
-bool NormalEquations::gram(int channel, const double* a, const double* b, Linearization kind,
-                           Eigen::MatrixXd& g, PointCost& cost) {
-  return moments_ ? gram_moments(channel, a, b, kind, g, cost)
-                  : gram_products(channel, a, b, kind, g, cost);
+void NormalEquations::add_cost(Lane& lane, const Piece& piece, const Request& request,
+                               std::size_t slot) const {
+  const stream::SampleView v = data_.block(piece.block);
+  PointCost& cost = lane.slots[slot].cost;
+  for (std::size_t i = 0; i < piece.count; ++i)
+    add_to_cost(lane.p[i], lane.q[i], v.value(piece.first + i)[request.channel], cost);
 }
 
-bool NormalEquations::gram_products(int channel, const double* a, const double* b,
-                                    Linearization kind, Eigen::MatrixXd& g, PointCost& cost) {
+void NormalEquations::add_products(Lane& lane, const Piece& piece, const Request& request,
+                                   std::size_t slot) const {
   const int n = unknowns();
-  std::vector<Lane> lanes(kLanes);
-  for_each_lane(lanes, [&](Lane& lane, const Piece& piece) {
-    if (lane.gram.rows() != n + 1) {
-      lane.gram = Eigen::MatrixXd::Zero(n + 1, n + 1);
-      lane.rows.resize(static_cast<Eigen::Index>(block_), n + 1);
-    }
-    evaluate_piece(lane, piece, shape_.basis_functions(), a, b);
-    const stream::SampleView v = data_.block(piece.block);
-    for (std::size_t i = 0; i < piece.count; ++i) {
-      const RowFactors k = row_factors(lane.p[i], lane.q[i],
-                                       v.value(piece.first + i)[channel], kind, lane.cost);
-      const double sv = -k.s * k.v;
-      double* row = lane.rows.data() + static_cast<Eigen::Index>(i) * (n + 1);
-      const double* phi = lane.phi.data() + i;
-      for (int j = 0; j < np_; ++j) row[j] = k.s * phi[static_cast<std::size_t>(j) * block_];
-      for (int j = 1; j < nq_; ++j) row[np_ + j - 1] = sv * phi[static_cast<std::size_t>(j) * block_];
-      row[n] = k.r;
-    }
-    // One rank-k update per block: a level-3 product, much faster than a
-    // rank-one update per sample.
-    lane.gram.selfadjointView<Eigen::Lower>().rankUpdate(
-        lane.rows.topRows(static_cast<Eigen::Index>(piece.count)).transpose());
-  });
-  g = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  cost = {};
-  for (const Lane& lane : lanes) {
-    if (lane.gram.rows() == n + 1) g += lane.gram;
-    cost = add(cost, lane.cost);
+  Lane::Sums& sums = lane.slots[slot];
+  if (sums.gram.rows() != n + 1) sums.gram = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  if (lane.rows.cols() != n + 1) lane.rows.resize(static_cast<Eigen::Index>(block_), n + 1);
+  const stream::SampleView v = data_.block(piece.block);
+  for (std::size_t i = 0; i < piece.count; ++i) {
+    const RowFactors k = row_factors(lane.p[i], lane.q[i],
+                                     v.value(piece.first + i)[request.channel], request.kind,
+                                     sums.cost);
+    const double sv = -k.s * k.v;
+    double* row = lane.rows.data() + static_cast<Eigen::Index>(i) * (n + 1);
+    const double* phi = lane.phi.data() + i;
+    for (int j = 0; j < np_; ++j) row[j] = k.s * phi[static_cast<std::size_t>(j) * block_];
+    for (int j = 1; j < nq_; ++j) row[np_ + j - 1] = sv * phi[static_cast<std::size_t>(j) * block_];
+    row[n] = k.r;
   }
-  g = g.selfadjointView<Eigen::Lower>();
-  return cost.finite() && g.allFinite();
+  // One rank-k update per block: a level-3 product, much faster than a
+  // rank-one update per sample.
+  sums.gram.selfadjointView<Eigen::Lower>().rankUpdate(
+      lane.rows.topRows(static_cast<Eigen::Index>(piece.count)).transpose());
 }
 
-bool NormalEquations::gram_moments(int channel, const double* a, const double* b,
-                                   Linearization kind, Eigen::MatrixXd& g, PointCost& cost) {
+void NormalEquations::finish_products(std::vector<Lane>& lanes, std::size_t slot,
+                                      Request& request) const {
+  const int n = unknowns();
+  Eigen::MatrixXd& g = *request.g;
+  g = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  for (const Lane& lane : lanes)
+    if (lane.slots[slot].gram.rows() == n + 1) g += lane.slots[slot].gram;
+  g = g.selfadjointView<Eigen::Lower>();
+}
+
+void NormalEquations::add_moments(Lane& lane, const Piece& piece, const Request& request,
+                                  std::size_t slot) const {
+  const Moments& m = *moments_;
+  Lane::Sums& sums = lane.slots[slot];
+  if (sums.sums.rows() != m.functions.size())
+    sums.sums = Eigen::MatrixXd::Zero(m.functions.size(), Moments::kCount);
+  if (lane.weights.rows() != static_cast<Eigen::Index>(block_))
+    lane.weights = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(block_), Moments::kCount);
+  const stream::SampleView v = data_.block(piece.block);
+  double* w[Moments::kCount];
+  for (int k = 0; k < Moments::kCount; ++k) w[k] = &lane.weights(0, m.column_of[k]);
+  for (std::size_t i = 0; i < piece.count; ++i) {
+    const auto [s, value, r] = row_factors(lane.p[i], lane.q[i],
+                                           v.value(piece.first + i)[request.channel],
+                                           request.kind, sums.cost);
+    const double s2 = s * s;
+    w[0][i] = s2;
+    w[1][i] = s2 * value;
+    w[2][i] = s2 * value * value;
+    w[3][i] = s * r;
+    w[4][i] = s * value * r;
+    sums.rr += r * r;
+  }
+  // The padding of a short block weighs nothing.
+  if (piece.count < block_)
+    lane.weights.bottomRows(static_cast<Eigen::Index>(block_ - piece.count)).setZero();
+  // sums += phi^T weights, each range of terms with the columns that reach
+  // it: a few thin matrix products, every term's values read once, each
+  // entry a dot product of two contiguous runs (lazyProduct: with at most
+  // five columns, a general product spends more time packing its operands
+  // than multiplying them).
+  const Eigen::Map<const RowMajor> phi(lane.phi.data(), m.functions.size(),
+                                       static_cast<Eigen::Index>(block_));
+  for (int c = 0; c < Moments::kCount; ++c) {
+    const Eigen::Index end = m.size[m.moment_of[c]];
+    const Eigen::Index begin = c + 1 < Moments::kCount ? m.size[m.moment_of[c + 1]] : 0;
+    if (end > begin)
+      sums.sums.block(begin, 0, end - begin, c + 1).noalias() +=
+          phi.middleRows(begin, end - begin).lazyProduct(lane.weights.leftCols(c + 1));
+  }
+}
+
+void NormalEquations::finish_moments(std::vector<Lane>& lanes, std::size_t slot,
+                                     Request& request) const {
   const Moments& m = *moments_;
   const int n = unknowns();
-  std::vector<Lane> lanes(kLanes);
-  for_each_lane(lanes, [&](Lane& lane, const Piece& piece) {
-    if (lane.sums.rows() != m.functions.size()) {
-      lane.sums = Eigen::MatrixXd::Zero(m.functions.size(), Moments::kCount);
-      lane.weights = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(block_), Moments::kCount);
-    }
-    evaluate_piece(lane, piece, m.functions, a, b);
-    const stream::SampleView v = data_.block(piece.block);
-    double* w[Moments::kCount];
-    for (int k = 0; k < Moments::kCount; ++k) w[k] = &lane.weights(0, m.column_of[k]);
-    for (std::size_t i = 0; i < piece.count; ++i) {
-      const auto [s, value, r] = row_factors(lane.p[i], lane.q[i],
-                                             v.value(piece.first + i)[channel], kind, lane.cost);
-      const double s2 = s * s;
-      w[0][i] = s2;
-      w[1][i] = s2 * value;
-      w[2][i] = s2 * value * value;
-      w[3][i] = s * r;
-      w[4][i] = s * value * r;
-      lane.rr += r * r;
-    }
-    // The padding of a short block weighs nothing.
-    if (piece.count < block_)
-      lane.weights.bottomRows(static_cast<Eigen::Index>(block_ - piece.count)).setZero();
-    // sums += phi^T weights, each range of terms with the columns that
-    // reach it: a few thin matrix products, every term's values read once,
-    // each entry a dot product of two contiguous runs (lazyProduct: with at
-    // most five columns, a general product spends more time packing its
-    // operands than multiplying them).
-    const Eigen::Map<const RowMajor> phi(lane.phi.data(), m.functions.size(),
-                                         static_cast<Eigen::Index>(block_));
-    for (int c = 0; c < Moments::kCount; ++c) {
-      const Eigen::Index end = m.size[m.moment_of[c]];
-      const Eigen::Index begin = c + 1 < Moments::kCount ? m.size[m.moment_of[c + 1]] : 0;
-      if (end > begin)
-        lane.sums.block(begin, 0, end - begin, c + 1).noalias() +=
-            phi.middleRows(begin, end - begin).lazyProduct(lane.weights.leftCols(c + 1));
-    }
-  });
   Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(m.functions.size(), Moments::kCount);
   double rr = 0;
-  cost = {};
   for (const Lane& lane : lanes) {
-    cost = add(cost, lane.cost);
-    if (lane.sums.rows() != m.functions.size()) continue;
-    sums += lane.sums;
-    rr += lane.rr;
+    const Lane::Sums& part = lane.slots[slot];
+    if (part.sums.rows() != m.functions.size()) continue;
+    sums += part.sums;
+    rr += part.rr;
   }
   const auto moment = [&](int k) { return sums.col(m.column_of[k]).data(); };
+  Eigen::MatrixXd& g = *request.g;
   g.resize(n + 1, n + 1);
   std::size_t e = 0;
   for (int u = 0; u < n; ++u)
@@ -369,20 +530,6 @@ bool NormalEquations::gram_moments(int channel, const double* a, const double* b
     }
   for (int u = 0; u < n; ++u) g(u, n) = g(n, u) = u < np_ ? moment(3)[u] : -moment(4)[u - np_ + 1];
   g(n, n) = rr;
-  return cost.finite() && g.allFinite();
-}
-
-PointCost NormalEquations::cost(int channel, const double* a, const double* b) {
-  std::vector<Lane> lanes(kLanes);
-  for_each_lane(lanes, [&](Lane& lane, const Piece& piece) {
-    evaluate_piece(lane, piece, shape_.basis_functions(), a, b);
-    const stream::SampleView v = data_.block(piece.block);
-    for (std::size_t i = 0; i < piece.count; ++i)
-      add_to_cost(lane.p[i], lane.q[i], v.value(piece.first + i)[channel], lane.cost);
-  });
-  PointCost total;
-  for (const Lane& lane : lanes) total = add(total, lane.cost);
-  return total;
 }
 
 }  // namespace alta::rational

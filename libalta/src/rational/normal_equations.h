@@ -34,12 +34,20 @@
 // kLanes), each summed in block order, and the lanes are added in lane
 // order: the same result whatever the number of threads, which share the
 // lanes out.
+//
+// The channels of the data are fitted each by its own sequence of passes,
+// at its own points; for_each_channel runs them side by side so that one
+// pass serves them all: each channel's gram() or cost() waits for the other
+// channels' next requests (or their end), and the pass then evaluates the
+// basis at every sample once for all of them. What a channel gets is the
+// same, bit for bit, as from a pass of its own.
 #pragma once
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -81,6 +89,7 @@ class NormalEquations {
 
   // Unknowns per channel: np + nq - 1.
   int unknowns() const { return np_ + nq_ - 1; }
+  // Passes over the data so far (one serves every channel that asked).
   int passes() const { return passes_; }
   bool uses_moments() const { return moments_ != nullptr; }
 
@@ -92,22 +101,35 @@ class NormalEquations {
   // The true cost of channel c at (a, b) alone.
   PointCost cost(int channel, const double* a, const double* b);
 
+  // Runs fit(c) for every channel c, each on a thread of its own, with the
+  // passes their gram() and cost() calls ask for shared (at most `threads`
+  // of them compute between passes). Rethrows the first exception a
+  // channel threw, once every channel has ended.
+  void for_each_channel(int channels, const std::function<void(int)>& fit);
+
  private:
   struct Piece {
     std::size_t block, first, count;
   };
   struct Lane;
   struct Moments;
-  template <class Fn>
-  void for_each_lane(std::vector<Lane>& lanes, Fn&& fn);
-  // The basis values of `functions` (term-major) and p and q at a piece's
-  // samples, into the lane's buffers; a short piece is padded with t = 0.
-  void evaluate_piece(Lane& lane, const Piece& piece, const BasisFunctions& functions,
-                      const double* a, const double* b) const;
-  bool gram_products(int channel, const double* a, const double* b, Linearization kind,
-                     Eigen::MatrixXd& g, PointCost& cost);
-  bool gram_moments(int channel, const double* a, const double* b, Linearization kind,
-                    Eigen::MatrixXd& g, PointCost& cost);
+  struct Request;
+  class Rendezvous;
+  // One pass over the data for every request.
+  void pass(const std::vector<Request*>& requests);
+  // Passes the request alone, or waits for the other channels' requests.
+  void submit(Request& request);
+  // The basis values of `functions` (term-major) at a piece's samples, into
+  // the lane's buffers; a short piece is padded with t = 0.
+  void evaluate_basis(Lane& lane, const Piece& piece, const BasisFunctions& functions) const;
+  // p and q at the piece's samples from the lane's basis values.
+  void evaluate_parts(Lane& lane, const double* a, const double* b) const;
+  void add_products(Lane& lane, const Piece& piece, const Request& request, std::size_t slot) const;
+  void add_moments(Lane& lane, const Piece& piece, const Request& request, std::size_t slot) const;
+  void add_cost(Lane& lane, const Piece& piece, const Request& request, std::size_t slot) const;
+  // G from the lanes' sums, into request.g.
+  void finish_products(std::vector<Lane>& lanes, std::size_t slot, Request& request) const;
+  void finish_moments(std::vector<Lane>& lanes, std::size_t slot, Request& request) const;
 
   const RationalData& data_;
   const RationalFunction& shape_;
@@ -117,6 +139,7 @@ class NormalEquations {
   std::unique_ptr<Moments> moments_;
   std::size_t block_;
   int passes_ = 0;
+  std::unique_ptr<Rendezvous> rendezvous_;  // during for_each_channel
 };
 
 }  // namespace alta::rational
