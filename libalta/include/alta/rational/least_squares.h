@@ -33,7 +33,10 @@
 // the refinement by a Cholesky (LDLT) factorization of the damped system.
 // The samples' blocks are summed in a fixed order over a fixed number of
 // partial sums, so the result is the same, bit for bit, whatever the number
-// of threads.
+// of threads. The channels are fitted side by side, each pass over the data
+// serving every channel's next step (the basis evaluated once per sample
+// for all), and each channel's result is, bit for bit, the one it gets
+// when fitted alone.
 //
 //   LeastSquaresOptions options;
 //   options.numerator_terms = 100;
@@ -111,7 +114,7 @@ struct LeastSquaresSummary {
   int iterations = 0;      // reweighting_iterations + refinement_iterations
   int reweighting_iterations = 0;
   int refinement_iterations = 0;
-  int passes = 0;  // passes over the data, of either kind
+  int passes = 0;  // passes over the data, each serving every channel that asked
   std::uint64_t samples = 0;
   double reweighted_rss = 0;  // sum of squares where the refinement started
   double rss = 0;             // sum over i and c of e_ic^2
