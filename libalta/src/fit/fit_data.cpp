@@ -8,6 +8,7 @@
 #include <new>
 
 #include "alta/error.h"
+#include "alta/stream/sink.h"
 #include "alta/param/parametrization.h"
 
 namespace alta::fit {
@@ -59,19 +60,11 @@ void FitData::append(const stream::SampleView& v) {
   }
 }
 
-bool FitData::read(stream::StreamReader& reader) {
-  stream::Header h;
-  if (!reader.next_dataset(h)) return false;
-  begin(h);
-  stream::SampleView v;
-  while (reader.next_chunk(v)) append(v);
-  return true;
-}
+bool FitData::read(stream::StreamReader& reader) { return stream::copy_dataset(reader, *this); }
 
 FitData FitData::from_samples(const stream::Header& header, const stream::SampleBlock& samples) {
   FitData d;
-  d.begin(header);
-  d.append(samples.view());
+  stream::copy_dataset(header, samples, d);
   return d;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "alta/error.h"
+#include "alta/stream/sink.h"
 #include "alta/stream/reader.h"
 
 namespace alta::rational {
@@ -95,20 +96,11 @@ void RationalData::append(const stream::SampleView& v) {
   }
 }
 
-bool RationalData::read(stream::StreamReader& reader) {
-  stream::Header h;
-  if (!reader.next_dataset(h)) return false;
-  begin(h);
-  stream::SampleView v;
-  while (reader.next_chunk(v)) append(v);
-  return true;
-}
+bool RationalData::read(stream::StreamReader& reader) { return stream::copy_dataset(reader, *this); }
 
-RationalData RationalData::from_samples(const stream::Header& header,
-                                        const stream::SampleBlock& samples) {
+RationalData RationalData::from_samples(const stream::Header& header, const stream::SampleBlock& samples) {
   RationalData d;
-  d.begin(header);
-  d.append(samples.view());
+  stream::copy_dataset(header, samples, d);
   return d;
 }
 

@@ -14,17 +14,26 @@ void SampleCollector::append(const SampleView& v) {
   datasets_.back().samples.append(v);
 }
 
+bool copy_dataset(StreamReader& reader, SampleSink& sink) {
+  Header h;
+  if (!reader.next_dataset(h)) return false;
+  sink.begin(h);
+  SampleView v;
+  while (reader.next_chunk(v)) sink.append(v);
+  sink.finish();
+  return true;
+}
+
 int copy_datasets(StreamReader& reader, SampleSink& sink) {
   int n = 0;
-  Header h;
-  while (reader.next_dataset(h)) {
-    sink.begin(h);
-    SampleView v;
-    while (reader.next_chunk(v)) sink.append(v);
-    sink.finish();
-    ++n;
-  }
+  while (copy_dataset(reader, sink)) ++n;
   return n;
+}
+
+void copy_dataset(const Header& header, const SampleBlock& samples, SampleSink& sink) {
+  sink.begin(header);
+  sink.append(samples.view());
+  sink.finish();
 }
 
 }  // namespace alta::stream

@@ -14,11 +14,14 @@
 
 #include "alta/stream/header.h"
 #include "alta/stream/reader.h"
+#include "alta/stream/sink.h"
 #include "alta/stream/samples.h"
 
 namespace alta::fit {
 
-class FitData {
+// Filled as a sink of one dataset (private: read() and from_samples() are
+// how it is made).
+class FitData : private stream::SampleSink {
  public:
   // Reads the next dataset of reader. Returns false at the end of the
   // stream. Throws DataError when its parametrization is not directional
@@ -46,8 +49,9 @@ class FitData {
   using Block = std::unique_ptr<double[], BlockFree>;
   static Block new_block(std::size_t doubles);
 
-  void begin(const stream::Header& header);
-  void append(const stream::SampleView& samples);
+  void begin(const stream::Header& header) override;
+  void append(const stream::SampleView& samples) override;
+  void finish() override {}
 
   stream::Header header_;
   std::size_t count_ = 0;

@@ -20,6 +20,7 @@
 
 #include "alta/stream/header.h"
 #include "alta/stream/reader.h"
+#include "alta/stream/sink.h"
 #include "alta/stream/samples.h"
 
 namespace alta::rational {
@@ -30,7 +31,9 @@ enum class IntervalWidth {
   kRelative,  // [y - dt |y|, y + dt |y|]    (--dt-relative)
 };
 
-class RationalData {
+// Filled as a sink of one dataset (private: read() and from_samples() are
+// how it is made).
+class RationalData : private stream::SampleSink {
  public:
   // Reads the next dataset of reader. Returns false at the end of the
   // stream. Throws DataError when the dataset has no coordinate, when a
@@ -74,8 +77,9 @@ class RationalData {
     return blocks[s / stream::kChunkSamples].data() +
            static_cast<std::size_t>(width) * (s % stream::kChunkSamples);
   }
-  void begin(const stream::Header& header);
-  void append(const stream::SampleView& samples);
+  void begin(const stream::Header& header) override;
+  void append(const stream::SampleView& samples) override;
+  void finish() override {}
 
   stream::Header header_;
   std::size_t count_ = 0;

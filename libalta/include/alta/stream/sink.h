@@ -58,8 +58,13 @@ class HistoryStamp : public SampleSink {
   SampleSink& next_;
 };
 
+// Copies the next dataset of reader into sink. Returns false, and copies
+// nothing, at the end of the stream.
+bool copy_dataset(StreamReader& reader, SampleSink& sink);
 // Copies every remaining dataset of reader into sink. Returns the number of
 // datasets copied.
 int copy_datasets(StreamReader& reader, SampleSink& sink);
+// Gives sink one dataset made of samples already in memory.
+void copy_dataset(const Header& header, const SampleBlock& samples, SampleSink& sink);
 
 }  // namespace alta::stream
