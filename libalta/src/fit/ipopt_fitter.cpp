@@ -18,7 +18,8 @@
 // MERL file in 7 s).
 //
 // Ipopt is kept quiet (no banner, no output) and does not
-// read an ipopt.opt file from the working directory.
+// read an ipopt.opt file from the working directory. Its solves take turns
+// with every other Ipopt solve of the process (util/ipopt_mutex.h).
 #include "fit/ipopt_fitter.h"
 
 #include <IpIpoptApplication.hpp>
@@ -26,10 +27,12 @@
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 #include "alta/error.h"
 #include "fit/problem.h"
+#include "util/ipopt_mutex.h"
 
 namespace alta::fit {
 namespace {
@@ -179,6 +182,9 @@ model::FitSummary fit_with_ipopt(model::Model& model, const FitData& data,
 
   Ipopt::SmartPtr<LeastSquares> nlp =
       new LeastSquares(problem, options.threads, s.initial_cost, options.progress);
+  // Ipopt 3.11's MUMPS may not run in two threads at once
+  // (util/ipopt_mutex.h); held until the application is gone.
+  const std::lock_guard<std::mutex> lock(util::ipopt_mutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto o = app->Options();
   o->SetIntegerValue("print_level", 0);
