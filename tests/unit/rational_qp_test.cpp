@@ -187,6 +187,32 @@ TEST(RationalQp, BackendNamesAndSizeChecks) {
   EXPECT_THROW(solve_qp(qp, QpBackend::kClp), UsageError);
 }
 
+TEST(RationalQp, NonFiniteCoefficientsAreRefusedByEveryBackend) {
+  for (QpBackend backend : all_qp_backends()) {
+    QuadraticProgram qp = small_qp();
+    qp.gradient[1] = std::nan("");
+    EXPECT_THROW(solve_qp(qp, backend), UsageError) << name(backend);
+    qp = small_qp();
+    qp.constraints(0, 0) = kInfinity;
+    EXPECT_THROW(solve_qp(qp, backend), UsageError) << name(backend);
+    qp = small_qp();
+    qp.variable_lower = Eigen::Vector2d(std::nan(""), 0);
+    qp.variable_upper = Eigen::Vector2d(kInfinity, kInfinity);
+    EXPECT_THROW(solve_qp(qp, backend), UsageError) << name(backend);
+  }
+}
+
+TEST(RationalQp, CrossedVariableBoundsAreInfeasibleForEveryBackend) {
+  QuadraticProgram qp = small_qp();
+  qp.variable_lower = Eigen::Vector2d(0, 2);
+  qp.variable_upper = Eigen::Vector2d(1, 1);
+  for (QpBackend backend : all_qp_backends()) {
+    const QpSolution s = solve_qp(qp, backend);
+    EXPECT_EQ(s.status, QpStatus::kInfeasible) << name(backend);
+    EXPECT_EQ(s.message, "infeasible: the bounds of variable 1 cross");
+  }
+}
+
 // ---- rational-qp --------------------------------------------------------
 
 TEST(RationalVerticalSegments, Kirby2WithinPlusMinusPointOneAtFourAndFourTerms) {

@@ -32,6 +32,29 @@ void check_sizes(const QuadraticProgram& qp) {
   if (n == 0) throw UsageError("a quadratic program needs at least one variable");
 }
 
+// NaN or infinite coefficients are a caller's bug that the solvers do not
+// all survive: CLP aborts on an infinite or NaN gradient.
+void check_values(const QuadraticProgram& qp) {
+  auto finite = [](const std::string& what, const auto& m) {
+    if (!m.allFinite())
+      throw UsageError("a quadratic program's " + what + " has a value that is not finite");
+  };
+  finite("Hessian", qp.hessian);
+  finite("gradient", qp.gradient);
+  finite("constraint matrix", qp.constraints);
+  finite("right-hand side", qp.lower_bounds);
+  if (qp.variable_lower.hasNaN() || qp.variable_upper.hasNaN())
+    throw UsageError("a quadratic program's variable bounds hold a NaN");
+}
+
+// The first variable whose lower bound is above its upper one, or -1.
+Eigen::Index crossed_bounds(const QuadraticProgram& qp) {
+  if (qp.variable_lower.size() == 0 || qp.variable_upper.size() == 0) return -1;
+  for (Eigen::Index j = 0; j < qp.variable_lower.size(); ++j)
+    if (qp.variable_lower[j] > qp.variable_upper[j]) return j;
+  return -1;
+}
+
 }  // namespace
 
 std::span<const QpBackend> all_qp_backends() { return kBackends; }
@@ -57,6 +80,15 @@ QpBackend parse_qp_backend(std::string_view s) {
 
 QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend) {
   check_sizes(qp);
+  check_values(qp);
+  // Infeasible whatever the rows, and answered here: CGAL's solver, whose
+  // precondition crossed bounds break, calls such a program optimal.
+  if (const Eigen::Index j = crossed_bounds(qp); j >= 0) {
+    QpSolution s;
+    s.status = QpStatus::kInfeasible;
+    s.message = "infeasible: the bounds of variable " + std::to_string(j) + " cross";
+    return s;
+  }
   switch (backend) {
     case QpBackend::kGoldfarbIdnani:
       return solve_qp_goldfarb_idnani(qp);

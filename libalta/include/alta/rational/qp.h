@@ -79,7 +79,9 @@ struct QpSolution {
 };
 
 // Solves qp with one backend. Throws UsageError when the sizes of qp's
-// parts disagree; everything the solver itself finds is in the status.
+// parts disagree or a coefficient is not finite; everything the solver
+// itself finds is in the status. Variable bounds that cross make the
+// program kInfeasible, whatever the backend.
 // Safe to call from several threads at once, each with its own problem:
 // every backend builds its solver's state per call (rational-parallel runs
 // each backend in two threads).
