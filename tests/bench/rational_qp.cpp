@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
   app.add_option("--fitter", fitter, "qp, parallel, dca")
       ->check(CLI::IsMember({"qp", "parallel", "dca"}))
       ->capture_default_str();
-  app.add_option("--backend", backend, "goldfarb-idnani, clp, cgal, all")
-      ->check(CLI::IsMember({"goldfarb-idnani", "clp", "cgal", "all"}))
+  app.add_option("--backend", backend, "goldfarb-idnani, clp, cgal, ipopt, all")
+      ->check(CLI::IsMember({"goldfarb-idnani", "clp", "cgal", "ipopt", "all"}))
       ->capture_default_str();
   app.add_option("--basis", basis, "monomial, legendre, chebyshev")->capture_default_str();
   app.add_option("--np", qp.numerator_terms, "numerator terms")->capture_default_str();

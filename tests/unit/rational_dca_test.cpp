@@ -55,8 +55,9 @@ TEST(RationalDca, LowersTheMaximumErrorMonotonicallyAndBeatsLeastSquares) {
   }
 }
 
-TEST(RationalDca, BothLpSolversReachTheSameMinimax) {
-  // CGAL's exact LPs take seconds here (4.9 s at 3 + 3 terms, 13 s at 4 + 4).
+TEST(RationalDca, EveryLpSolverReachesTheSameMinimax) {
+  // CGAL's exact LPs take seconds here (4.9 s at 3 + 3 terms, 13 s at 4 + 4),
+  // Ipopt's interior-point ones 0.8 s.
   const RationalData data = kirby2();
   DcaOptions o;
   o.numerator_terms = 3;
@@ -65,6 +66,10 @@ TEST(RationalDca, BothLpSolversReachTheSameMinimax) {
   o.backend = QpBackend::kCgal;
   const IntervalFitResult cgal = fit_dca(data, o);
   EXPECT_NEAR(clp.summary.linf, cgal.summary.linf, 1e-6 * cgal.summary.linf);
+  o.backend = QpBackend::kIpopt;
+  const IntervalFitResult ipopt = fit_dca(data, o);
+  EXPECT_NEAR(ipopt.summary.linf, cgal.summary.linf, 1e-6 * cgal.summary.linf)
+      << ipopt.summary.termination;
 }
 
 TEST(RationalDca, MeetsTheIntervalsItsMinimaxFits) {

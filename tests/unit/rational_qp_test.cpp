@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "alta/error.h"
@@ -48,9 +49,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The backends the fitters' QPs are tested with: CLP's quadratic simplex is
 // not reliable on them (qp.h).
-constexpr QpBackend kFitBackends[] = {QpBackend::kGoldfarbIdnani, QpBackend::kCgal};
+constexpr QpBackend kFitBackends[] = {QpBackend::kGoldfarbIdnani, QpBackend::kCgal,
+                                      QpBackend::kIpopt};
 // The backends of linear programs.
-constexpr QpBackend kLpBackends[] = {QpBackend::kClp, QpBackend::kCgal};
+constexpr QpBackend kLpBackends[] = {QpBackend::kClp, QpBackend::kCgal, QpBackend::kIpopt};
 
 // min 1/2 x^T H x, H = [2 1; 1 2], subject to x1 + x2 >= 4, x1 - x2 >= 1,
 // x1 >= -5. Both first rows are active: x = (2.5, 1.5), and
@@ -141,47 +143,68 @@ TEST(RationalQp, EveryBackendReportsAnInfeasibleProgram) {
     EXPECT_EQ(solve_qp(qp, backend).status, QpStatus::kInfeasible) << name(backend);
 }
 
-TEST(RationalQp, GoldfarbIdnaniAgreesWithTheExactSolverOnRandomPrograms) {
-  // Random strictly convex programs, some feasible and some not: the same
-  // status, and at an optimum the same point and KKT conditions that hold.
-  std::mt19937 rng(11);
+// Random strictly convex programs, some feasible and some not: right-hand
+// sides around a random point, where negative offsets keep it feasible and
+// larger positive ones (odd trials) make some programs infeasible.
+QuadraticProgram random_program(std::mt19937& rng, int trial) {
   std::normal_distribution<double> normal(0, 1);
-  int feasible = 0, infeasible = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const int n = 3 + trial % 6, m = 4 + 3 * (trial % 7);
-    QuadraticProgram qp;
-    const Eigen::MatrixXd f = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
-    qp.hessian = f * f.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
-    qp.gradient = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
-    qp.constraints = Eigen::MatrixXd::NullaryExpr(m, n, [&] { return normal(rng); });
-    // Right-hand sides around a random point: negative offsets keep it
-    // feasible; larger positive ones make some programs infeasible.
-    const Eigen::VectorXd center = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
-    const double push = trial % 2 ? 3.0 : -0.5;
-    qp.lower_bounds = qp.constraints * center +
-                      Eigen::VectorXd::NullaryExpr(m, [&] { return push + normal(rng); });
-    const QpSolution dense = solve_qp(qp, QpBackend::kGoldfarbIdnani);
-    const QpSolution exact = solve_qp(qp, QpBackend::kCgal);
-    ASSERT_EQ(dense.status, exact.status) << "trial " << trial << ": " << dense.message;
-    if (exact.status == QpStatus::kInfeasible) {
-      ++infeasible;
-      continue;
+  const int n = 3 + trial % 6, m = 4 + 3 * (trial % 7);
+  QuadraticProgram qp;
+  const Eigen::MatrixXd f = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+  qp.hessian = f * f.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+  qp.gradient = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+  qp.constraints = Eigen::MatrixXd::NullaryExpr(m, n, [&] { return normal(rng); });
+  const Eigen::VectorXd center = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+  const double push = trial % 2 ? 3.0 : -0.5;
+  qp.lower_bounds =
+      qp.constraints * center + Eigen::VectorXd::NullaryExpr(m, [&] { return push + normal(rng); });
+  return qp;
+}
+
+TEST(RationalQp, DoublePrecisionBackendsAgreeWithTheExactSolverOnRandomPrograms) {
+  // The same status, and at an optimum the same point and KKT conditions
+  // that hold, to 1e-8 for both: Ipopt, stopping at its tolerance (1e-10)
+  // from the optimum, is within 4e-10 in x and 1e-10 in the KKT conditions
+  // there.
+  for (QpBackend backend : {QpBackend::kGoldfarbIdnani, QpBackend::kIpopt}) {
+    std::mt19937 rng(11);
+    int feasible = 0, infeasible = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      const QuadraticProgram qp = random_program(rng, trial);
+      const QpSolution dense = solve_qp(qp, backend);
+      const QpSolution exact = solve_qp(qp, QpBackend::kCgal);
+      ASSERT_EQ(dense.status, exact.status)
+          << name(backend) << ", trial " << trial << ": " << dense.message;
+      if (exact.status == QpStatus::kInfeasible) {
+        ++infeasible;
+        continue;
+      }
+      ASSERT_EQ(exact.status, QpStatus::kOptimal);
+      ++feasible;
+      EXPECT_LT((dense.x - exact.x).norm(), 1e-8 * (1 + exact.x.norm()))
+          << name(backend) << ", trial " << trial;
+      EXPECT_LT(kkt_violation(qp, dense), 1e-8) << name(backend) << ", trial " << trial;
+      EXPECT_LT(kkt_violation(qp, exact), 1e-8) << "trial " << trial;
     }
-    ASSERT_EQ(exact.status, QpStatus::kOptimal);
-    ++feasible;
-    EXPECT_LT((dense.x - exact.x).norm(), 1e-8 * (1 + exact.x.norm())) << "trial " << trial;
-    EXPECT_LT(kkt_violation(qp, dense), 1e-8) << "trial " << trial;
-    EXPECT_LT(kkt_violation(qp, exact), 1e-8) << "trial " << trial;
+    EXPECT_GT(feasible, 5);
+    EXPECT_GT(infeasible, 5);
   }
-  EXPECT_GT(feasible, 5);
-  EXPECT_GT(infeasible, 5);
 }
 
 TEST(RationalQp, BackendNamesAndSizeChecks) {
   EXPECT_EQ(parse_qp_backend("CGAL"), QpBackend::kCgal);
   EXPECT_EQ(parse_qp_backend("clp"), QpBackend::kClp);
   EXPECT_EQ(parse_qp_backend("Goldfarb-Idnani"), QpBackend::kGoldfarbIdnani);
-  EXPECT_THROW(parse_qp_backend("quadprog"), UsageError);
+  EXPECT_EQ(parse_qp_backend("Ipopt"), QpBackend::kIpopt);
+  EXPECT_EQ(all_qp_backends().size(), 4u);
+  for (QpBackend backend : all_qp_backends()) EXPECT_EQ(parse_qp_backend(name(backend)), backend);
+  try {
+    parse_qp_backend("quadprog");
+    FAIL() << "quadprog was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "unknown QP solver 'quadprog'; known: goldfarb-idnani, clp, cgal, ipopt");
+  }
   QuadraticProgram qp = small_qp();
   qp.lower_bounds.resize(2);
   EXPECT_THROW(solve_qp(qp, QpBackend::kClp), UsageError);
@@ -213,6 +236,27 @@ TEST(RationalQp, CrossedVariableBoundsAreInfeasibleForEveryBackend) {
   }
 }
 
+TEST(RationalQp, IpoptIsSafeFromSeveralThreadsAtOnce) {
+  // Debian 12's Ipopt (3.11) runs MUMPS, which is not thread-safe, without
+  // a lock of its own: without qp_ipopt.cpp's, two threads crashed in
+  // MUMPS within a few hundred solves.
+  const QuadraticProgram qp = small_qp();
+  constexpr int kThreads = 4, kSolves = 20;
+  std::vector<int> wrong(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < kSolves; ++k) {
+        const QpSolution s = solve_qp(qp, QpBackend::kIpopt);
+        if (s.status != QpStatus::kOptimal || std::abs(s.x[0] - 2.5) > 1e-9 ||
+            std::abs(s.x[1] - 1.5) > 1e-9)
+          ++wrong[static_cast<std::size_t>(t)];
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (int t = 0; t < kThreads; ++t) EXPECT_EQ(wrong[static_cast<std::size_t>(t)], 0) << t;
+}
+
 // ---- rational-qp --------------------------------------------------------
 
 TEST(RationalVerticalSegments, Kirby2WithinPlusMinusPointOneAtFourAndFourTerms) {
@@ -240,23 +284,29 @@ TEST(RationalVerticalSegments, Kirby2WithinPlusMinusPointOneAtFourAndFourTerms) 
   }
 }
 
-TEST(RationalVerticalSegments, BothBackendsFindTheSameFunction) {
+TEST(RationalVerticalSegments, EveryQpBackendFindsTheSameFunction) {
   // Each program's optimum is unique (a strictly convex objective), so the
-  // double-precision solver and the exact one take the same rounds and end
-  // at the same coefficients, to rounding.
+  // double-precision solvers and the exact one take the same rounds and end
+  // at the same coefficients: Goldfarb-Idnani to rounding, Ipopt to its
+  // tolerance.
   const RationalData data = kirby2_with_intervals(0.1);
   VerticalSegmentOptions o;
   o.numerator_terms = 4;
   o.denominator_terms = 4;
-  const IntervalFitResult dense = fit_vertical_segments(data, o);
   o.backend = QpBackend::kCgal;
   const IntervalFitResult cgal = fit_vertical_segments(data, o);
-  ASSERT_EQ(dense.summary.iterations, cgal.summary.iterations);
-  for (int j = 0; j < 4; ++j) {
-    EXPECT_NEAR(dense.function.numerator(0)[j], cgal.function.numerator(0)[j],
-                1e-8 * (1 + std::abs(cgal.function.numerator(0)[j])));
-    EXPECT_NEAR(dense.function.denominator(0)[j], cgal.function.denominator(0)[j],
-                1e-8 * (1 + std::abs(cgal.function.denominator(0)[j])));
+  for (QpBackend backend : {QpBackend::kGoldfarbIdnani, QpBackend::kIpopt}) {
+    o.backend = backend;
+    const IntervalFitResult dense = fit_vertical_segments(data, o);
+    ASSERT_EQ(dense.summary.iterations, cgal.summary.iterations) << name(backend);
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_NEAR(dense.function.numerator(0)[j], cgal.function.numerator(0)[j],
+                  1e-8 * (1 + std::abs(cgal.function.numerator(0)[j])))
+          << name(backend);
+      EXPECT_NEAR(dense.function.denominator(0)[j], cgal.function.denominator(0)[j],
+                  1e-8 * (1 + std::abs(cgal.function.denominator(0)[j])))
+          << name(backend);
+    }
   }
 }
 
@@ -460,6 +510,32 @@ TEST(RationalParallel, TheSameAnswerWithOneThreadOrTwo) {
   EXPECT_EQ(one.summary.numerator_terms, two.summary.numerator_terms);
   EXPECT_EQ(one.summary.denominator_terms, two.summary.denominator_terms);
   EXPECT_EQ(one.summary.l2, two.summary.l2);
+}
+
+TEST(RationalParallel, IpoptInTwoThreadsTriesAndProvesWhatGoldfarbIdnaniDoes) {
+  // 28 sizes, most of them infeasible: Ipopt's restoration phase must
+  // prove each so (an interior-point method has no certificate of its own),
+  // and its solves in the two threads take turns (qp_ipopt.cpp).
+  const RationalData data = kirby2_with_intervals(0.1);
+  ParallelOptions o;
+  o.max_total_terms = 8;
+  const ParallelResult dense = fit_vertical_segments_parallel(data, o);
+  o.fit.backend = QpBackend::kIpopt;
+  o.threads = 2;
+  const ParallelResult ipopt = fit_vertical_segments_parallel(data, o);
+  ASSERT_TRUE(ipopt.summary.interpolates) << ipopt.summary.termination;
+  EXPECT_EQ(ipopt.summary.numerator_terms, dense.summary.numerator_terms);
+  EXPECT_EQ(ipopt.summary.denominator_terms, dense.summary.denominator_terms);
+  EXPECT_NEAR(ipopt.summary.l2, dense.summary.l2, 1e-8 * dense.summary.l2);
+  EXPECT_EQ(ipopt.summary.iterations, dense.summary.iterations);
+  ASSERT_EQ(ipopt.attempts.size(), dense.attempts.size());
+  for (std::size_t k = 0; k < dense.attempts.size(); ++k) {
+    const SizeAttempt &a = ipopt.attempts[k], &b = dense.attempts[k];
+    EXPECT_EQ(a.numerator_terms, b.numerator_terms);
+    EXPECT_EQ(a.denominator_terms, b.denominator_terms);
+    EXPECT_EQ(a.interpolates, b.interpolates) << b.numerator_terms << "/" << b.denominator_terms;
+    EXPECT_EQ(a.infeasible, b.infeasible) << b.numerator_terms << "/" << b.denominator_terms;
+  }
 }
 
 TEST(RationalParallel, AKnownRationalIsFoundAtItsSizeOrSmaller) {

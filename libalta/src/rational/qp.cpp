@@ -10,8 +10,8 @@
 namespace alta::rational {
 namespace {
 
-constexpr std::array<QpBackend, 3> kBackends = {QpBackend::kGoldfarbIdnani, QpBackend::kClp,
-                                                QpBackend::kCgal};
+constexpr std::array<QpBackend, 4> kBackends = {QpBackend::kGoldfarbIdnani, QpBackend::kClp,
+                                                QpBackend::kCgal, QpBackend::kIpopt};
 
 void check_sizes(const QuadraticProgram& qp) {
   const Eigen::Index n = qp.gradient.size();
@@ -67,6 +67,8 @@ std::string_view name(QpBackend backend) {
       return "clp";
     case QpBackend::kCgal:
       return "cgal";
+    case QpBackend::kIpopt:
+      return "ipopt";
   }
   return "?";
 }
@@ -75,14 +77,15 @@ QpBackend parse_qp_backend(std::string_view s) {
   for (QpBackend b : kBackends)
     if (util::iequals(s, name(b))) return b;
   throw UsageError("unknown QP solver " + in_quotes(std::string(s)) +
-                   "; known: goldfarb-idnani, clp, cgal");
+                   "; known: goldfarb-idnani, clp, cgal, ipopt");
 }
 
 QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend) {
   check_sizes(qp);
   check_values(qp);
   // Infeasible whatever the rows, and answered here: CGAL's solver, whose
-  // precondition crossed bounds break, calls such a program optimal.
+  // precondition crossed bounds break, calls such a program optimal, and
+  // Ipopt throws on them.
   if (const Eigen::Index j = crossed_bounds(qp); j >= 0) {
     QpSolution s;
     s.status = QpStatus::kInfeasible;
@@ -96,6 +99,8 @@ QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend) {
       return solve_qp_clp(qp);
     case QpBackend::kCgal:
       return solve_qp_cgal(qp);
+    case QpBackend::kIpopt:
+      return solve_qp_ipopt(qp);
   }
   throw UsageError("unknown QP solver");
 }

@@ -8,5 +8,6 @@ namespace alta::rational {
 QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp);
 QpSolution solve_qp_clp(const QuadraticProgram& qp);
 QpSolution solve_qp_cgal(const QuadraticProgram& qp);
+QpSolution solve_qp_ipopt(const QuadraticProgram& qp);
 
 }  // namespace alta::rational

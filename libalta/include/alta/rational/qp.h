@@ -6,7 +6,7 @@
 //                  lower <= x <= upper   (entries may be -inf / +inf)
 //
 // with H symmetric positive semi-definite, or empty for a linear program.
-// Three backends solve it:
+// Four backends solve it:
 //
 //  - kGoldfarbIdnani, Goldfarb and Idnani's dual active-set method, dense,
 //    in double precision, on Eigen: strictly convex QPs only (H positive
@@ -28,6 +28,22 @@
 //    infeasibility is a proof, not a tolerance. It is the reference, as
 //    Pacanowski et al. used it; exact arithmetic at every pivot makes it
 //    slower as programs grow.
+//  - kIpopt, COIN-OR Ipopt's primal-dual interior-point method in double
+//    precision (Debian 12: Ipopt 3.11.9, MUMPS as its linear solver), with
+//    H and A as its exact, constant Hessian and Jacobian, tolerance 1e-10
+//    and the bounds as given (not relaxed). QPs and linear programs. On
+//    the interval fitters' programs (Kirby2, 10,000 MERL-like samples) it
+//    finds what Goldfarb-Idnani and CGAL find: the same rounds, the
+//    coefficients to 1e-8, the same sizes infeasible (found so by its
+//    restoration phase), rational-dca's minimax. But it is 170 to 460
+//    times slower than Goldfarb-Idnani on the QPs and 20 to 50 times
+//    slower than CLP on the LPs. Two variables and three rows take it 4 to
+//    8 ms (7 iterations), mostly bookkeeping (timers, allocations, MUMPS'
+//    set-up and tear-down), and each of its 20 to 40 iterations on the
+//    fitters' programs factors a system of every row, where the active-set
+//    method factors the few active ones. Its solves take turns through one
+//    lock: MUMPS is not thread-safe, and Ipopt locks it itself only since
+//    3.14.
 //
 // Infeasible problems are a status, not an exception: the interval fitters
 // read them as "no function of these sizes", a result.
@@ -40,10 +56,10 @@
 
 namespace alta::rational {
 
-enum class QpBackend { kGoldfarbIdnani, kClp, kCgal };
+enum class QpBackend { kGoldfarbIdnani, kClp, kCgal, kIpopt };
 
 std::span<const QpBackend> all_qp_backends();
-// "goldfarb-idnani", "clp", "cgal".
+// "goldfarb-idnani", "clp", "cgal", "ipopt".
 std::string_view name(QpBackend backend);
 // Parses those names, case-insensitively. Throws UsageError listing them.
 QpBackend parse_qp_backend(std::string_view name);
@@ -74,7 +90,7 @@ struct QpSolution {
   // H x + g = A^T lambda + (the variable bounds' multipliers), and
   // lambda_i (A x - b)_i = 0.
   Eigen::VectorXd multipliers;
-  int iterations = 0;   // the solver's pivots
+  int iterations = 0;   // the solver's pivots (Ipopt: its iterations)
   std::string message;  // the solver's own word on how it ended
 };
 
@@ -84,7 +100,8 @@ struct QpSolution {
 // program kInfeasible, whatever the backend.
 // Safe to call from several threads at once, each with its own problem:
 // every backend builds its solver's state per call (rational-parallel runs
-// each backend in two threads).
+// each backend in two threads), and Ipopt's solves take turns through a
+// process-wide lock.
 QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend);
 
 }  // namespace alta::rational
