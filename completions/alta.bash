@@ -89,7 +89,7 @@ _alta() {
       return 0
       ;;
     --solver)
-      mapfile -t COMPREPLY < <(compgen -W "goldfarb-idnani clp cgal" -- "${cur,,}")
+      mapfile -t COMPREPLY < <(compgen -W "goldfarb-idnani clp cgal ipopt" -- "${cur,,}")
       return 0
       ;;
     --tolerance | --algorithm | --multistart | --name | --np | --nq | --numerator-degree | \

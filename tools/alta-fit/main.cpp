@@ -111,7 +111,7 @@ void add_options(CLI::App& app, Options& o) {
       ->type_name("DT");
   app.add_option("--solver", o.rational.solver,
                  "rational-qp, -parallel, -dca: goldfarb-idnani (QP default), clp (LP "
-                 "default), cgal (exact)")
+                 "default), cgal (exact), ipopt (interior point)")
       ->type_name("NAME");
   app.add_option("--min-denominator", o.rational.denominator_floor,
                  "rational-qp, -parallel, -dca: keep q >= C at the samples (default 1; "
