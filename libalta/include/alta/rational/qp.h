@@ -35,8 +35,8 @@
 //    the interval fitters' programs (Kirby2, 10,000 MERL-like samples) it
 //    finds what Goldfarb-Idnani and CGAL find: the same rounds, the
 //    coefficients to 1e-8, the same sizes infeasible (found so by its
-//    restoration phase), rational-dca's minimax. But it is 170 to 460
-//    times slower than Goldfarb-Idnani on the QPs and 20 to 50 times
+//    restoration phase), rational-dca's minimax. But it is 170 to 570
+//    times slower than Goldfarb-Idnani on the QPs and 2 to 47 times
 //    slower than CLP on the LPs. Two variables and three rows take it 4 to
 //    8 ms (7 iterations), mostly bookkeeping (timers, allocations, MUMPS'
 //    set-up and tear-down), and each of its 20 to 40 iterations on the
