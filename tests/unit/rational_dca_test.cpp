@@ -50,8 +50,15 @@ TEST(RationalDca, LowersTheMaximumErrorMonotonicallyAndBeatsLeastSquares) {
     // Kirby2: 0.324 against 0.573 at 3 + 3 terms, 0.0395 against 0.0490 at 4 + 4.
     EXPECT_LT(s.linf, least_squares.summary.linf) << terms << " terms: " << s.termination;
     EXPECT_NE(s.termination.find("converged"), std::string::npos) << s.termination;
+    EXPECT_TRUE(s.converged);
     // Every step's LP but the last lowered the error.
     EXPECT_EQ(s.iterations, static_cast<int>(s.linf_history.size()));
+    // One step is not enough: stopped, not converged.
+    DcaOptions one = o;
+    one.max_iterations = 1;
+    const IntervalFitSummary stopped = fit_dca(data, one).summary;
+    EXPECT_FALSE(stopped.converged) << stopped.termination;
+    EXPECT_NE(stopped.termination.find("maximum number of iterations"), std::string::npos);
   }
 }
 

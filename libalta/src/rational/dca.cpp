@@ -38,6 +38,7 @@ struct ChannelOutcome {
   Eigen::VectorXd a, b;
   std::vector<double> deltas;  // delta_0, then after each accepted step
   int solves = 0;
+  bool converged = false;  // the iteration converged (not stopped)
   std::string message;
 };
 
@@ -92,6 +93,7 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
   double delta = max_error(p, q, y);
   out.deltas.push_back(delta);
   if (delta == 0) {
+    out.converged = true;
     out.message = "the values are constant: an exact fit";
     return out;
   }
@@ -106,6 +108,7 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
     }
     const double z = sol.x[np + nq];
     if (z >= -o.tolerance * delta) {
+      out.converged = true;
       out.message = "converged: no step lowers the maximum error (" + format(delta) + ")";
       return out;
     }
@@ -113,6 +116,7 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
     const Eigen::VectorXd p_new = table.numerators(a), q_new = table.denominators(b);
     const double next = max_error(p_new, q_new, y);
     if (!(next < delta)) {
+      out.converged = true;
       out.message = "converged: the maximum error (" + format(delta) +
                     ") stopped decreasing to working precision";
       return out;
@@ -125,6 +129,7 @@ ChannelOutcome fit_channel(const BasisTable& table, const RationalData& data, in
     delta = next;
     out.deltas.push_back(delta);
     if (small) {
+      out.converged = true;
       out.message = "converged: the maximum error (" + format(delta) +
                     ") decreased by less than the tolerance";
       return out;
@@ -167,12 +172,14 @@ IntervalFitResult fit_dca(const RationalData& data, const DcaOptions& options) {
   s.fitter = "rational-dca";
   s.solver = std::string(name(options.backend));
   std::vector<std::vector<double>> deltas;
+  s.converged = true;
   for (int c = 0; c < data.channels(); ++c) {
     ChannelOutcome out = fit_channel(table, data, c, options);
     std::copy(out.a.begin(), out.a.end(), r.function.numerator(c).begin());
     std::copy(out.b.begin(), out.b.end(), r.function.denominator(c).begin());
     s.iterations += out.solves;
     s.rounds = std::max(s.rounds, out.solves);
+    s.converged = s.converged && out.converged;
     if (!s.termination.empty()) s.termination += "; ";
     if (data.channels() > 1) s.termination += "channel " + std::to_string(c + 1) + ": ";
     s.termination += out.message;

@@ -111,7 +111,10 @@ struct IntervalFitSummary {
   std::uint64_t active_samples = 0;  // rational-qp: the most samples of any channel's last program
   double seconds = 0;
   std::string termination;
-  // rational-dca: the L-infinity error over all channels after each step.
+  // rational-dca: every channel's iteration converged (none stopped at
+  // the iteration limit or on a program it could not solve), and the
+  // L-infinity error over all channels after each step.
+  bool converged = false;
   std::vector<double> linf_history;
 };
 
