@@ -79,8 +79,11 @@ model::Model interval_model(RationalData& data, const IntervalFitResult& r, bool
   return m;
 }
 
-VerticalSegmentOptions segment_options(const RationalFitOptions& o) {
-  VerticalSegmentOptions v;
+// The settings VerticalSegmentOptions and DcaOptions share, from o; the
+// others keep the fitter's defaults.
+template <class Options>
+Options interval_options(const RationalFitOptions& o) {
+  Options v;
   v.basis = o.least_squares.basis;
   v.numerator_terms = o.least_squares.numerator_terms;
   v.denominator_terms = o.least_squares.denominator_terms;
@@ -97,13 +100,13 @@ void require_terms(const RationalFitOptions& o) {
 
 model::Model fit_qp(RationalData& data, const RationalFitOptions& options) {
   require_terms(options);
-  const auto r = fit_vertical_segments(data, segment_options(options));
+  const auto r = fit_vertical_segments(data, interval_options<VerticalSegmentOptions>(options));
   return interval_model(data, r, r.summary.interpolates);
 }
 
 model::Model fit_parallel(RationalData& data, const RationalFitOptions& options) {
   ParallelOptions p;
-  p.fit = segment_options(options);
+  p.fit = interval_options<VerticalSegmentOptions>(options);
   p.min_total_terms = options.min_total_terms;
   p.max_total_terms = options.max_total_terms;
   p.threads = options.least_squares.threads;
@@ -116,18 +119,10 @@ model::Model fit_parallel(RationalData& data, const RationalFitOptions& options)
 
 model::Model fit_dca_model(RationalData& data, const RationalFitOptions& options) {
   require_terms(options);
-  DcaOptions d;
-  d.basis = options.least_squares.basis;
-  d.numerator_terms = options.least_squares.numerator_terms;
-  d.denominator_terms = options.least_squares.denominator_terms;
-  if (options.denominator_floor >= 0) d.denominator_floor = options.denominator_floor;
-  if (!options.solver.empty()) d.backend = parse_qp_backend(options.solver);
+  DcaOptions d = interval_options<DcaOptions>(options);
   d.max_iterations = options.least_squares.max_iterations;
   const auto r = fit_dca(data, d);
-  const auto& t = r.summary.termination;
-  const bool converged = t.find("maximum number of iterations") == std::string::npos &&
-                         t.find("was not solved") == std::string::npos;
-  return interval_model(data, r, converged);
+  return interval_model(data, r, r.summary.converged);
 }
 
 const std::vector<Entry>& fitters() {
