@@ -19,7 +19,7 @@
 //
 // Ipopt is kept quiet (no banner, no output) and does not
 // read an ipopt.opt file from the working directory. Its solves take turns
-// with every other Ipopt solve of the process (util/ipopt_mutex.h).
+// with every other Ipopt solve of the process (util/ipopt_session.h).
 #include "fit/ipopt_fitter.h"
 
 #include <IpIpoptApplication.hpp>
@@ -27,12 +27,10 @@
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
-#include <mutex>
-#include <sstream>
 
 #include "alta/error.h"
 #include "fit/problem.h"
-#include "util/ipopt_mutex.h"
+#include "util/ipopt_session.h"
 
 namespace alta::fit {
 namespace {
@@ -182,22 +180,16 @@ model::FitSummary fit_with_ipopt(model::Model& model, const FitData& data,
 
   Ipopt::SmartPtr<LeastSquares> nlp =
       new LeastSquares(problem, options.threads, s.initial_cost, options.progress);
-  // Ipopt 3.11's MUMPS may not run in two threads at once
-  // (util/ipopt_mutex.h); held until the application is gone.
-  const std::lock_guard<std::mutex> lock(util::ipopt_mutex());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  auto o = app->Options();
-  o->SetIntegerValue("print_level", 0);
-  o->SetStringValue("sb", "yes");
+  util::IpoptSession session;
+  auto o = session.options();
   o->SetStringValue("hessian_approximation", "limited-memory");
   o->SetIntegerValue("max_iter", options.max_iterations);
   o->SetNumericValue("tol", 1e-10);
   o->SetStringValue("nlp_scaling_method", "user-scaling");
   o->SetIntegerValue("limited_memory_max_history", 20);
-  std::istringstream no_options_file;
-  if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded)
-    throw Error(ExitCode::kInternal, "Ipopt could not be initialized");
-  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+  if (!session.initialize()) throw Error(ExitCode::kInternal, "Ipopt could not be initialized");
+  Ipopt::IpoptApplication& app = session.app();
+  app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
 
   // Ipopt may relax bounds by a hair.
   std::vector<double> x = nlp->x();
@@ -211,7 +203,7 @@ model::FitSummary fit_with_ipopt(model::Model& model, const FitData& data,
   }
   model.set_free(x.data());
   s.converged = nlp->status() == Ipopt::SUCCESS;
-  if (Ipopt::IsValid(app->Statistics())) s.iterations = app->Statistics()->IterationCount();
+  if (Ipopt::IsValid(app.Statistics())) s.iterations = app.Statistics()->IterationCount();
   s.termination = "Ipopt: " + describe(nlp->status()) + " after " + std::to_string(s.iterations) +
                   " iterations, " + std::to_string(nlp->evaluations()) + " evaluations";
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

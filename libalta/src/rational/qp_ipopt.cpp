@@ -5,25 +5,20 @@
 // told so and evaluates each once.
 //
 // Debian 12's Ipopt is 3.11.9 with MUMPS 5.5 (sequential, libmumps-seq) as
-// its only linear solver. MUMPS is not thread-safe, and Ipopt guards its
-// calls with a mutex only since 3.14.0 (Ipopt's FAQ, "Is Ipopt
-// thread-safe?"). Without a lock, two threads solving at once here crash
-// in MUMPS within a few hundred solves ("PB allocation in
-// DMUMPS_LOAD_INIT", then a segmentation fault). So every Ipopt solve in libalta holds
-// util::ipopt_mutex(), from the application's creation to its destruction
-// (which ends MUMPS): rational-parallel's threads take turns for theirs.
+// its only linear solver, which is not thread-safe: every solve runs in a
+// util::IpoptSession, which holds the process-wide Ipopt lock
+// (util/ipopt_session.h), so rational-parallel's threads take turns for
+// theirs.
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
-#include <mutex>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "rational/qp_backends.h"
-#include "util/ipopt_mutex.h"
+#include "util/ipopt_session.h"
 
 namespace alta::rational {
 namespace {
@@ -192,13 +187,8 @@ std::string describe(Ipopt::ApplicationReturnStatus status) {
 QpSolution solve_qp_ipopt(const QuadraticProgram& qp) {
   QpSolution s;
   const Ipopt::SmartPtr<QpNlp> nlp = new QpNlp(qp);
-  // Taken before the application exists, released after it is gone: see
-  // the top of this file.
-  const std::lock_guard<std::mutex> lock(util::ipopt_mutex());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  auto o = app->Options();
-  o->SetIntegerValue("print_level", 0);
-  o->SetStringValue("sb", "yes");
+  util::IpoptSession session;
+  auto o = session.options();
   o->SetNumericValue("nlp_lower_bound_inf", -kIpoptInfinity);
   o->SetNumericValue("nlp_upper_bound_inf", kIpoptInfinity);
   o->SetStringValue("hessian_constant", "yes");
@@ -225,14 +215,14 @@ QpSolution solve_qp_ipopt(const QuadraticProgram& qp) {
   // MUMPS' work space is its estimate plus 1000% by default: allocating
   // and freeing that for every small program cost 15-20% of the time.
   o->SetIntegerValue("mumps_mem_percent", 10);
-  std::istringstream no_options_file;  // not ./ipopt.opt
-  if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
+  if (!session.initialize()) {
     s.message = "Ipopt could not be initialized";
     return s;
   }
+  Ipopt::IpoptApplication& app = session.app();
   const Ipopt::ApplicationReturnStatus status =
-      app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
-  if (Ipopt::IsValid(app->Statistics())) s.iterations = app->Statistics()->IterationCount();
+      app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+  if (Ipopt::IsValid(app.Statistics())) s.iterations = app.Statistics()->IterationCount();
   s.message = describe(status);
   switch (status) {
     case Ipopt::Solve_Succeeded:
