@@ -21,3 +21,8 @@ add_test(NAME docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs.sh ${ALTA_B
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli cases docs PROPERTIES
   ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+# What users get stays what it was when tests/compat/manifest.sha256 was
+# recorded (tests/compat/check.sh).
+add_test(NAME compat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat/check.sh ${ALTA_BIN_DIR})
+set_tests_properties(compat PROPERTIES
+  ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")

@@ -1,0 +1,164 @@
+#!/usr/bin/env bash
+# Records what users get from alta: the outputs of the README's pipelines on
+# the bundled data, of every pipeline case (its stdout, stderr, exit status
+# and every file it leaves in $SCRATCH), and of every exporter on a model of
+# every component, into OUTDIR, then prints one "SHA-256  path" line per
+# output, sorted.
+#
+#   bash tests/compat/record.sh BINDIR OUTDIR > manifest
+#
+# OUTDIR is emptied first. Streams and model files record the command lines
+# that made them (their history), so everything runs under one fixed root,
+# $ALTA_COMPAT_ROOT (default /tmp/alta-compat), with the data reached
+# through symbolic links there: the same build gives the same bytes from any
+# checkout. Two fields vary from run to run and are set to 0 before hashing
+# (compat.py): a fitted model's seconds, and "in N s" in fitters' -v lines.
+# check.sh compares the manifest with tests/compat/manifest.sha256.
+set -u -o pipefail
+
+if [ $# -ne 2 ] || [ ! -d "$1" ]; then
+  echo "usage: bash $0 BINDIR OUTDIR" >&2
+  exit 2
+fi
+BIN=$(cd "$1" && pwd)
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+TESTS=$(cd "$HERE/.." && pwd)
+ROOT=${ALTA_COMPAT_ROOT:-/tmp/alta-compat}
+OUT=$2
+SHARED_SRC=${ALTA_SHARED_DATA:-$TESTS/../../shared/data}
+
+rm -rf "$ROOT/run"
+mkdir -p "$ROOT/run" "$OUT"
+OUT=$(cd "$OUT" && pwd)
+find "$OUT" -mindepth 1 -delete
+mkdir -p "$ROOT/run/tests"
+ln -sfn "$TESTS/data" "$ROOT/run/tests/data"
+ln -sfn "$TESTS/data" "$ROOT/data"
+[ -d "$SHARED_SRC" ] && ln -sfn "$(cd "$SHARED_SRC" && pwd)" "$ROOT/shared"
+mkdir -p "$ROOT/pybin"
+if py=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -x "$py" ]; then
+  ln -sfn "$py" "$ROOT/pybin/python3"
+fi
+export PATH="$BIN:$ROOT/pybin:$PATH" DATA="$ROOT/data" SHARED="$ROOT/shared" LC_ALL=C
+export TZ=UTC
+
+# Runs a bash snippet in directory $1 with stdout, stderr and status kept as
+# $2.out, $2.err and $2.code under OUTDIR.
+run_in() {
+  local dir=$1 name=$2 snippet=$3
+  mkdir -p "$(dirname "$OUT/$name")"
+  (cd "$dir" && timeout 300 bash -u -o pipefail -c "$snippet") </dev/null \
+    >"$OUT/$name.out" 2>"$OUT/$name.err"
+  echo $? >"$OUT/$name.code"
+}
+
+# --- The README's pipelines and the quick start, on the bundled data. ----
+W=$ROOT/run/readme
+mkdir -p "$W"
+run_in "$W" readme/quickstart '
+alta-read-text $DATA/gold-metallic-paint.alta | alta-reparam --to CARTESIAN > gold.stream
+alta-info gold.stream
+alta-write-text gold.stream -o gold-cartesian.alta
+alta-fit --model "lambert + beckmann" -v gold.stream -o gold.model
+alta-eval gold.model gold.stream | alta-compare gold.stream -
+alta-export-glsl gold.model -o gold.glsl
+alta-export-glsl --explorer gold.model -o gold.brdf
+alta-export-cpp gold.model -o gold.h
+alta-export-matlab --name gold_fit gold.model -o gold_fit.m
+alta-dump gold.model > gold.model.json
+alta-dump gold.stream > gold.stream.json'
+run_in "$W" readme/merl '
+alta-read-text $DATA/gold-metallic-paint.alta | alta-write-merl > gold.binary
+alta-read-merl gold.binary | alta-info
+alta-read-merl gold.binary | alta-clip --max 0.8,0.8,10 | alta-reparam --to CARTESIAN \
+  | alta-write-text > gold-merl-cartesian.alta
+alta-read-text $DATA/gold-metallic-paint.alta | alta-reparam --to RUSIN_TH_TD_PD \
+  | alta-write-merl > gold-rusin.binary
+alta-read-text $DATA/gold-metallic-paint.alta > gold.stream
+alta-fit --model "lambert + beckmann" gold.stream > gold.model
+alta-eval gold.model --grid merl | alta-write-merl > gold-fit.binary
+alta-eval gold.model --grid RUSIN_TH_TD --resolution 16,8 --min 0,0 --max 1.5,1.5 | alta-write-text > grid.alta'
+run_in "$W" readme/retro '
+alta-read-text $DATA/retro-gray-tape.dat | alta-clip --min -1,-1,-1 --ymax 0.1 | alta-info
+alta-read-text $DATA/retro-gray-tape.dat | alta-write-text --binary > retro.bin.alta
+alta-read-text retro.bin.alta | alta-write-text > retro.txt.alta
+alta-read-text $DATA/retro-gray-tape.dat | alta-fit --fitter rational-ls --np 10 --nq 10 -v > retro-rational.model
+alta-read-text $DATA/retro-gray-tape.dat | alta-fit --fitter rational-ls --np 10 --nq 10 --allow-poles > retro-poles.model'
+run_in "$W" readme/fitters '
+alta-read-text $DATA/gold-metallic-paint.alta > gold.stream
+for f in ceres eigen nlopt ipopt; do
+  alta-fit --fitter $f --model "lambert + beckmann" -v gold.stream -o fit-$f.model
+  alta-eval fit-$f.model gold.stream | alta-compare gold.stream -
+done
+alta-fit --model "lambert + blinn" --multistart 4 gold.stream -o multistart.model
+alta-fit --model "lambert + ggx*schlick*smith-ggx" --metric cosine gold.stream -o cosine.model
+alta-fit --model "lambert + beckmann" --metric relative --per-channel beckmann.alpha gold.stream -o relative.model
+alta-fit --model "lambert + beckmann" --metric log --fix beckmann.alpha gold.stream -o log.model
+alta-fit --init cosine.model --max-iterations 3 gold.stream -o init.model
+alta-fit --fitter rational-ls --np 20 --nq 20 -v gold.stream > gold-rational.model
+alta-fit --fitter rational-ls --basis legendre --numerator-degree 3 --denominator-degree 2 gold.stream > gold-legendre.model
+alta-eval gold-rational.model gold.stream | alta-compare gold.stream -
+for m in gold-rational gold-legendre; do
+  alta-export-glsl $m.model -o $m.glsl
+  alta-export-glsl --explorer $m.model -o $m.brdf
+  alta-export-cpp $m.model -o $m.h
+  alta-export-matlab $m.model -o $m.m
+done
+alta-read-text $DATA/Kirby2.dat > kirby2.stream
+alta-fit --fitter rational-ls --basis monomial --raw-coordinates --np 3 --nq 3 -v kirby2.stream > kirby2-ls.model
+alta-fit --fitter rational-qp --basis monomial --np 4 --nq 4 --dt 0.1 -v kirby2.stream > kirby2-qp.model
+alta-fit --fitter rational-parallel --basis monomial --max-terms 8 --dt 0.1 -v kirby2.stream > kirby2-parallel.model
+alta-fit --fitter rational-dca --basis monomial --np 4 --nq 4 -v kirby2.stream > kirby2-dca.model
+for s in clp cgal ipopt; do
+  alta-fit --fitter rational-qp --solver $s --basis monomial --np 4 --nq 4 --dt 0.1 kirby2.stream > kirby2-qp-$s.model
+done
+for m in kirby2-ls kirby2-qp kirby2-dca; do
+  alta-export-cpp $m.model -o $m.h
+  alta-export-matlab $m.model -o $m.m
+  alta-eval $m.model kirby2.stream | alta-write-text > $m.eval.alta
+done'
+
+# --- Every component, through every exporter and alta-eval. --------------
+W=$ROOT/run/components
+mkdir -p "$W"
+run_in "$W" components/all '
+alta-read-text $DATA/gold-metallic-paint.alta | alta-reparam --to CARTESIAN > gold.stream
+lobes=$(sed -n "/^\.SH LOBES/,/^\.SH FACTORS/s/^\.SS //p" '"$TESTS"'/../man/alta-models.7 | tr -d "\\\\")
+factors=$(sed -n "/^\.SH FACTORS/,/^\.SH RATIONAL/s/^\.SS //p" '"$TESTS"'/../man/alta-models.7 | tr -d "\\\\")
+for c in $lobes; do
+  printf "{\"model\": {\"channels\": 3, \"terms\": [{\"factors\": [{\"type\": \"lambert\"}]}, {\"factors\": [{\"type\": \"%s\"}]}]}}\n" $c > lobe-$c.json
+done
+for c in $factors; do
+  printf "{\"model\": {\"channels\": 3, \"terms\": [{\"factors\": [{\"type\": \"beckmann\"}, {\"type\": \"%s\"}]}]}}\n" $c > factor-$c.json
+done
+for m in lobe-*.json factor-*.json; do
+  b=${m%.json}
+  alta-export-glsl $m -o $b.glsl
+  alta-export-glsl --explorer $m -o $b.brdf
+  alta-export-cpp $m -o $b.h
+  alta-export-matlab $m -o $b.m
+  alta-eval $m gold.stream | alta-write-text > $b.eval.alta
+done
+ls'
+
+# --- Every pipeline case, with its scratch directory kept. ---------------
+for dir in "$TESTS"/cases/*/; do
+  dir=${dir%/}
+  name=$(basename "$dir")
+  [ -f "$dir/cmd" ] || continue
+  # Its "increasing" check times a terminal's progress lines.
+  [ "$name" = fit-progress-on-a-terminal ] && continue
+  if [ -e "$dir/needs-shared" ] && [ ! -d "$ROOT/shared" ]; then continue; fi
+  # A case reaches the fixtures as ../../data, as from its own directory.
+  W=$ROOT/run/tests/cases/$name
+  mkdir -p "$W" "$ROOT/run/scratch/$name"
+  cp -R "$dir/." "$W"
+  export SCRATCH=$ROOT/run/scratch/$name
+  run_in "$W" "cases/$name" "$(cat "$dir/cmd")"
+  mkdir -p "$OUT/cases/$name.scratch"
+  cp -R "$SCRATCH/." "$OUT/cases/$name.scratch/"
+done
+cp -R "$ROOT/run/readme/." "$OUT/readme/"
+cp -R "$ROOT/run/components/." "$OUT/components/"
+
+python3 "$HERE/compat.py" manifest "$OUT"
