@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "alta/io/alta_data.h"
-#include "alta/rational/rational_data.h"
+#include "alta/fit/rational_data.h"
 #include "alta/stream/sink.h"
 
 namespace alta_bench {

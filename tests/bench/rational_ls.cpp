@@ -15,7 +15,7 @@
 #include <string>
 
 #include "alta/error.h"
-#include "alta/rational/least_squares.h"
+#include "alta/fit/least_squares.h"
 #include "merl_like.h"
 
 namespace {

@@ -1,5 +1,5 @@
 // alta-bench-rational-qp: times the vertical-segment fitters (rational-qp,
-// rational-parallel, rational-dca; alta/rational/vertical_segments.h and
+// rational-parallel, rational-dca; alta/fit/vertical_segments.h and
 // dca.h) with each QP/LP backend.
 //
 // The data: NIST Kirby2 (151 samples, 1-D; --input FILE for another ALTA
@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/rational/dca.h"
-#include "alta/rational/vertical_segments.h"
+#include "alta/fit/dca.h"
+#include "alta/fit/vertical_segments.h"
 #include "merl_like.h"
 
 namespace {

@@ -23,7 +23,7 @@
 
 #include "alta/error.h"
 #include "alta/io/number_format.h"
-#include "alta/model/export.h"
+#include "alta/export/export.h"
 #include "alta/model/model.h"
 #include "rational_models.h"
 

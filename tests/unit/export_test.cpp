@@ -2,7 +2,7 @@
 // exported C++ header (with g++) and the GLSL (with glslangValidator, and as
 // C++ through a small vec3 shim), run them at random pairs of directions and
 // compare with Model::evaluate.
-#include "alta/model/export.h"
+#include "alta/export/export.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -8,7 +8,7 @@
 
 #include "alta/error.h"
 #include "alta/io/merl.h"
-#include "alta/param/reparametrize.h"
+#include "alta/filter/reparametrize.h"
 #include "alta/stream/sink.h"
 #include "test_util.h"
 
@@ -127,7 +127,7 @@ TEST(Merl, WriterConvertsOtherParametrizations) {
   const std::string original = make_merl(&valid);
   f.write(original);
   SampleCollector cart;
-  param::Reparametrizer to_cartesian(param::Parametrization::kCartesian, cart);
+  filter::Reparametrizer to_cartesian(param::Parametrization::kCartesian, cart);
   read_merl(f.path(), to_cartesian);
   MerlWriteSummary s;
   const std::string back = write_merl(cart.datasets().at(0), &s);

@@ -6,9 +6,9 @@
 
 #include "alta/error.h"
 #include "alta/io/alta_data.h"
-#include "alta/rational/dca.h"
-#include "alta/rational/least_squares.h"
-#include "alta/rational/vertical_segments.h"
+#include "alta/fit/dca.h"
+#include "alta/fit/least_squares.h"
+#include "alta/fit/vertical_segments.h"
 #include "alta/stream/sink.h"
 #include "rational_test_data.h"
 #include "test_util.h"

@@ -8,7 +8,7 @@
 
 #include "alta/error.h"
 #include "alta/rational/basis.h"
-#include "alta/rational/rational_data.h"
+#include "alta/fit/rational_data.h"
 #include "alta/rational/rational_function.h"
 #include "alta/stream/reader.h"
 #include "alta/stream/writer.h"
@@ -288,7 +288,7 @@ TEST(RationalFunction, ForDataTakesTheDataBox) {
   const double y = 1;
   for (const auto& u : in) b.push_back(u, &y);
   const auto data = RationalData::from_samples(header_of(2, 1, false), b);
-  const auto f = RationalFunction::for_data(data, Basis::kLegendre, 3, 2);
+  const auto f = function_for_data(data, Basis::kLegendre, 3, 2);
   EXPECT_EQ(f.input_min()[0], -2);
   EXPECT_EQ(f.input_max()[0], 4);
   // The second coordinate does not vary: a box of width 1 around it, t = 0.
@@ -298,7 +298,7 @@ TEST(RationalFunction, ForDataTakesTheDataBox) {
   f.to_unit_box(in[0], t);
   EXPECT_DOUBLE_EQ(t[0], 0);
   EXPECT_EQ(t[1], 0);
-  EXPECT_THROW(RationalFunction::for_data(RationalData{}, Basis::kLegendre, 1, 1), DataError);
+  EXPECT_THROW(function_for_data(RationalData{}, Basis::kLegendre, 1, 1), DataError);
 }
 
 TEST(RationalData, KeepsSamplesIntervalsAndTheirBox) {

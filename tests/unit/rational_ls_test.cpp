@@ -11,7 +11,7 @@
 
 #include "alta/error.h"
 #include "alta/io/alta_data.h"
-#include "alta/rational/least_squares.h"
+#include "alta/fit/least_squares.h"
 #include "alta/stream/sink.h"
 #include "rational_test_data.h"
 #include "test_util.h"
@@ -103,7 +103,7 @@ RationalFunction known_function(Basis basis, const std::vector<double>& points, 
   stream::SampleBlock b(3, channels, false);
   const std::vector<double> zero(static_cast<std::size_t>(channels), 0.0);
   for (std::size_t i = 0; i < points.size(); i += 3) b.push_back(&points[i], zero.data());
-  RationalFunction f = RationalFunction::for_data(
+  RationalFunction f = function_for_data(
       RationalData::from_samples(unknown_input(3, channels), b), basis, np, nq);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);

@@ -6,7 +6,7 @@
 
 #include "alta/io/alta_data.h"
 #include "alta/param/parametrization.h"
-#include "alta/rational/rational_data.h"
+#include "alta/fit/rational_data.h"
 #include "alta/stream/sink.h"
 #include "test_util.h"
 

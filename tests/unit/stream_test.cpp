@@ -9,7 +9,7 @@
 #include "format/alta.capnp.h"
 
 #include "alta/error.h"
-#include "alta/stream/clip.h"
+#include "alta/filter/clip.h"
 #include "alta/stream/reader.h"
 #include "alta/stream/sink.h"
 #include "alta/stream/writer.h"
@@ -270,10 +270,10 @@ TEST(Stream, MissingFileIsNoInput) {
 TEST(Clip, KeepsTheInclusiveBoxAndChecksLengths) {
   Header h = rgb_header();
   SampleCollector out;
-  ClipOptions box;
+  filter::ClipOptions box;
   box.max = {2, 1e9, 1e9};
   box.ymin = {0.2, -1, -1};
-  ClipFilter clip(box, out);
+  filter::ClipFilter clip(box, out);
   clip.begin(h);
   clip.append(ramp(10, h).view());
   clip.finish();
@@ -282,10 +282,10 @@ TEST(Clip, KeepsTheInclusiveBoxAndChecksLengths) {
   EXPECT_EQ(clip.dropped(), 7u);
   EXPECT_EQ(out.datasets()[0].samples.size(), 3u);
 
-  ClipOptions wrong;
+  filter::ClipOptions wrong;
   wrong.min = {0, 0};
   SampleCollector out2;
-  ClipFilter bad(wrong, out2);
+  filter::ClipFilter bad(wrong, out2);
   EXPECT_THROW(bad.begin(h), UsageError);
 }
 

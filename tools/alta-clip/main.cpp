@@ -1,7 +1,7 @@
 // alta-clip: keep the samples inside a box of input coordinates and values.
 #include "alta/cli/tool.h"
 #include "alta/error.h"
-#include "alta/stream/clip.h"
+#include "alta/filter/clip.h"
 
 namespace {
 
@@ -21,12 +21,12 @@ void add_options(CLI::App& app, Options& o) {
 
 void run(alta::cli::Tool& tool, const Options& o) {
   using alta::cli::parse_number_list;
-  alta::stream::ClipOptions box;
+  alta::filter::ClipOptions box;
   if (!o.min.empty()) box.min = parse_number_list("--min", o.min);
   if (!o.max.empty()) box.max = parse_number_list("--max", o.max);
   if (!o.ymin.empty()) box.ymin = parse_number_list("--ymin", o.ymin);
   if (!o.ymax.empty()) box.ymax = parse_number_list("--ymax", o.ymax);
-  alta::stream::ClipFilter clip(box, tool.output());
+  alta::filter::ClipFilter clip(box, tool.output());
   if (alta::stream::copy_datasets(tool.input_stream(), clip) == 0)
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
   tool.verbose("kept " + std::to_string(clip.kept()) + " samples, dropped " +

@@ -1,51 +1,16 @@
 // alta-eval: evaluate a model at the positions of a stream.
-#include <vector>
-
 #include "alta/cli/tool.h"
 #include "alta/error.h"
+#include "alta/filter/evaluate.h"
+#include "alta/filter/grid.h"
 #include "alta/model/model_file.h"
 #include "alta/param/parametrization.h"
-#include "alta/stream/grid.h"
 
 namespace {
 
 struct Options {
   std::string model_path;
   std::string grid, resolution, min, max;
-};
-
-// Replaces each dataset's values by the model's, at the same positions.
-class Evaluator : public alta::stream::SampleSink {
- public:
-  Evaluator(const alta::model::Model& model, alta::stream::SampleSink& next)
-      : model_(model), next_(next) {}
-  void begin(const alta::stream::Header& h) override {
-    model_.check_reachable_from(h.parametrization, h.dim_in);
-    param_ = h.parametrization;
-    alta::stream::Header out = h;
-    out.dim_out = model_.channels();
-    out.output_kind = model_.origin().output_kind;
-    out.units = model_.origin().units;
-    out.wavelengths.clear();
-    out.confidence = alta::stream::Confidence::kNone;
-    if (out.output_kind == alta::param::OutputKind::kSpectral)
-      out.output_kind = alta::param::OutputKind::kUnspecified;
-    next_.begin(out);
-  }
-  void append(const alta::stream::SampleView& v) override {
-    const int channels = model_.channels();
-    values_.resize(v.count * static_cast<std::size_t>(channels));
-    model_.evaluate(param_, v.dim_in, v.inputs.data(), v.count, values_.data());
-    alta::stream::SampleView out{v.count, v.dim_in, channels, v.inputs, values_, {}, {}};
-    next_.append(out);
-  }
-  void finish() override { next_.finish(); }
-
- private:
-  const alta::model::Model& model_;
-  alta::stream::SampleSink& next_;
-  alta::param::Parametrization param_{};
-  std::vector<double> values_;
 };
 
 }  // namespace
@@ -69,7 +34,7 @@ int main(int argc, char** argv) {
   tool.app().add_option("--max", options.max, "Grid's last point")->type_name("X,...");
   return tool.run(argc, argv, [&] {
     const auto model = alta::model::read_model(options.model_path);
-    Evaluator eval(model, tool.output());
+    alta::filter::ModelEvaluator eval(model, tool.output());
     if (options.grid.empty()) {
       if (!options.resolution.empty() || !options.min.empty() || !options.max.empty())
         throw alta::UsageError("--resolution, --min and --max describe a --grid");
@@ -79,7 +44,7 @@ int main(int argc, char** argv) {
     }
     if (tool.input_path() != "-")
       throw alta::UsageError("--grid evaluates on a grid: give no input stream");
-    alta::stream::GridSpec grid;
+    alta::filter::GridSpec grid;
     if (options.grid == "merl" || options.grid == "MERL") {
       grid.merl = true;
     } else {
@@ -97,6 +62,6 @@ int main(int argc, char** argv) {
     base.dim_out = model.channels();
     base.history = model.origin().history;
     base.metadata = model.origin().metadata;
-    alta::stream::write_grid(grid, base, eval);
+    alta::filter::write_grid(grid, base, eval);
   });
 }

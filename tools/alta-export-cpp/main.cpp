@@ -1,7 +1,7 @@
 // alta-export-cpp: a model as a self-contained C++ header.
 #include "alta/cli/tool.h"
 #include "alta/io/fd_writer.h"
-#include "alta/model/export.h"
+#include "alta/export/export.h"
 #include "alta/model/model_file.h"
 
 int main(int argc, char** argv) {

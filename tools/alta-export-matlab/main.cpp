@@ -1,7 +1,7 @@
 // alta-export-matlab: a model as a GNU Octave / MATLAB function file.
 #include "alta/cli/tool.h"
 #include "alta/io/fd_writer.h"
-#include "alta/model/export.h"
+#include "alta/export/export.h"
 #include "alta/model/model_file.h"
 
 int main(int argc, char** argv) {

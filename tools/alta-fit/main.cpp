@@ -12,7 +12,7 @@
 #include "alta/fit/fitter.h"
 #include "alta/io/number_format.h"
 #include "alta/model/model_file.h"
-#include "alta/rational/rational_fit.h"
+#include "alta/fit/rational_fit.h"
 
 namespace {
 

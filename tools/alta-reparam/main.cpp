@@ -4,7 +4,7 @@
 
 #include "alta/cli/tool.h"
 #include "alta/error.h"
-#include "alta/param/reparametrize.h"
+#include "alta/filter/reparametrize.h"
 
 namespace {
 
@@ -29,7 +29,7 @@ void run(alta::cli::Tool& tool, const Options& o) {
   if (!to)
     throw alta::UsageError("unknown parametrization " + alta::in_quotes(o.to) +
                            "; 'alta-reparam --list' lists the known ones");
-  alta::param::Reparametrizer convert(*to, tool.output());
+  alta::filter::Reparametrizer convert(*to, tool.output());
   if (alta::stream::copy_datasets(tool.input_stream(), convert) == 0)
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
   tool.verbose("converted " + std::to_string(tool.output_stream().samples_written()) +

@@ -16,11 +16,7 @@
 #include <iostream>
 
 #include "alta/error.h"
-#include "format/alta.capnp.h"
-
-#ifndef ALTA_VERSION
-#define ALTA_VERSION "unknown"
-#endif
+#include "alta/version.h"
 
 namespace alta::cli {
 namespace {
@@ -47,10 +43,9 @@ std::string basename_of(const char* argv0) {
 Tool::Tool(std::string name, std::string summary, InputKind input, OutputKind output)
     : name_(std::move(name)), app_(std::move(summary), name_), input_kind_(input),
       output_kind_(output) {
-  app_.set_version_flag("--version", name_ + " (alta) " + ALTA_VERSION + "\nlibalta " +
-                                         ALTA_VERSION + "\nstream format " +
-                                         std::to_string(alta::wire::FORMAT_MAJOR) + "." +
-                                         std::to_string(alta::wire::FORMAT_MINOR));
+  app_.set_version_flag("--version", name_ + " (alta) " + library_version() + "\nlibalta " +
+                                         library_version() + "\nstream format " +
+                                         format_version_string());
   app_.add_flag("-v,--verbose", verbosity_, "Say more on stderr (repeat for more)");
   app_.add_flag("-q,--quiet", quiet_, "Print no warnings");
   app_.add_option("-o,--output", output_path_,

@@ -98,19 +98,6 @@ RationalFunction::RationalFunction(Basis basis, int dim_in, int channels, int nu
   functions_ = BasisFunctions(basis, dim_in, std::max(np_, nq_));
 }
 
-RationalFunction RationalFunction::for_data(const RationalData& data, Basis basis,
-                                            int numerator_terms, int denominator_terms) {
-  if (data.count() == 0) throw DataError("the data holds no sample to fit");
-  std::vector<double> min = data.input_min(), max = data.input_max();
-  for (std::size_t k = 0; k < min.size(); ++k)
-    if (!(min[k] < max[k])) {
-      min[k] -= 0.5;
-      max[k] += 0.5;
-    }
-  return RationalFunction(basis, data.dim_in(), data.channels(), numerator_terms,
-                          denominator_terms, std::move(min), std::move(max));
-}
-
 void RationalFunction::evaluate_parts(const double* u, double* p, double* q) const {
   thread_local std::vector<double> scratch;
   const std::size_t d = static_cast<std::size_t>(dim_in_);

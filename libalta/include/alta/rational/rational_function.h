@@ -21,7 +21,6 @@
 #include <vector>
 
 #include "alta/rational/basis.h"
-#include "alta/rational/rational_data.h"
 
 namespace alta::rational {
 
@@ -33,11 +32,6 @@ class RationalFunction {
   RationalFunction(Basis basis, int dim_in, int channels, int numerator_terms,
                    int denominator_terms, std::vector<double> input_min,
                    std::vector<double> input_max);
-  // The same on the box data's coordinates span. A coordinate that does not
-  // vary (a slice at fixed phi_d) gets a box of width 1 around its value,
-  // so that it is t = 0 at every sample.
-  static RationalFunction for_data(const RationalData& data, Basis basis, int numerator_terms,
-                                   int denominator_terms);
 
   Basis basis() const { return basis_; }
   int dim_in() const { return dim_in_; }

@@ -1,0 +1,27 @@
+#include "alta/filter/evaluate.h"
+
+namespace alta::filter {
+
+void ModelEvaluator::begin(const stream::Header& h) {
+  model_.check_reachable_from(h.parametrization, h.dim_in);
+  param_ = h.parametrization;
+  stream::Header out = h;
+  out.dim_out = model_.channels();
+  out.output_kind = model_.origin().output_kind;
+  out.units = model_.origin().units;
+  out.wavelengths.clear();
+  out.confidence = stream::Confidence::kNone;
+  if (out.output_kind == param::OutputKind::kSpectral)
+    out.output_kind = param::OutputKind::kUnspecified;
+  next_.begin(out);
+}
+
+void ModelEvaluator::append(const stream::SampleView& v) {
+  const int channels = model_.channels();
+  values_.resize(v.count * static_cast<std::size_t>(channels));
+  model_.evaluate(param_, v.dim_in, v.inputs.data(), v.count, values_.data());
+  stream::SampleView out{v.count, v.dim_in, channels, v.inputs, values_, {}, {}};
+  next_.append(out);
+}
+
+}  // namespace alta::filter

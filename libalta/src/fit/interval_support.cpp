@@ -1,0 +1,60 @@
+#include "fit/interval_support.h"
+
+#include "alta/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace alta::rational {
+
+BasisTable::BasisTable(const RationalData& data, Basis basis, int terms) {
+  const RationalFunction frame = function_for_data(data, basis, terms, terms);
+  const BasisFunctions& functions = frame.basis_functions();
+  const auto n = static_cast<Eigen::Index>(data.count());
+  phi_.resize(n, terms);
+  t_.resize(n, data.dim_in());
+  std::vector<double> workspace(functions.workspace_size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    frame.to_unit_box(data.input(static_cast<std::size_t>(i)), t_.row(i).data());
+    functions.evaluate(t_.row(i).data(), phi_.row(i).data(), workspace.data());
+  }
+}
+
+void measure_interval_fit(const RationalFunction& f, const RationalData& data,
+                          IntervalFitSummary& s) {
+  s.numerator_terms = f.numerator_terms();
+  s.denominator_terms = f.denominator_terms();
+  s.samples = data.count();
+  const auto channels = static_cast<std::size_t>(f.channels());
+  std::vector<double> out(channels);
+  double rss = 0, linf = 0;
+  std::uint64_t violated = 0;
+  for (std::size_t i = 0; i < data.count(); ++i) {
+    f.evaluate(data.input(i), out.data());
+    const double* y = data.value(i);
+    for (std::size_t c = 0; c < channels; ++c) {
+      const double e = out[c] - y[c];
+      rss += e * e;
+      linf = std::isnan(e) || std::isnan(linf) ? std::nan("") : std::max(linf, std::abs(e));
+      // Written so that NaN counts as outside.
+      if (data.has_intervals() && !(out[c] >= data.lower(i)[c] && out[c] <= data.upper(i)[c]))
+        ++violated;
+    }
+  }
+  s.l2 = data.count() ? std::sqrt(rss / static_cast<double>(data.count())) : 0;
+  s.linf = linf;
+  s.violated_intervals = violated;
+  s.interpolates = data.has_intervals() && violated == 0;
+}
+
+void check_term_counts(int numerator_terms, int denominator_terms) {
+  if (numerator_terms < 1)
+    throw UsageError("the numerator needs at least 1 term (np), not " +
+                     std::to_string(numerator_terms));
+  if (denominator_terms < 1)
+    throw UsageError("the denominator needs at least 1 term (nq), not " +
+                     std::to_string(denominator_terms));
+}
+
+}  // namespace alta::rational

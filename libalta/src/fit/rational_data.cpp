@@ -1,0 +1,154 @@
+#include "alta/fit/rational_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "alta/error.h"
+#include "alta/stream/sink.h"
+#include "alta/stream/reader.h"
+
+namespace alta::rational {
+namespace {
+
+std::string sample_name(std::size_t s) { return "sample " + std::to_string(s + 1); }
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+}  // namespace
+
+void RationalData::begin(const stream::Header& header) {
+  if (header.dim_in < 1)
+    throw DataError("the data has no input coordinate: a rational function needs at least one");
+  if (header.dim_out < 1) throw DataError("the data has no value to fit");
+  header_ = header;
+  count_ = 0;
+  has_intervals_ = header.has_bounds();
+  inputs_.clear();
+  values_.clear();
+  lower_.clear();
+  upper_.clear();
+  input_min_.assign(static_cast<std::size_t>(header.dim_in),
+                    std::numeric_limits<double>::infinity());
+  input_max_.assign(input_min_.size(), -std::numeric_limits<double>::infinity());
+}
+
+void RationalData::append(const stream::SampleView& v) {
+  if (v.dim_in != dim_in() || v.dim_out != channels() || v.has_bounds() != has_intervals_)
+    throw DataError("a chunk's dimensions disagree with its dataset's header");
+  const std::size_t din = static_cast<std::size_t>(dim_in());
+  const std::size_t dout = static_cast<std::size_t>(channels());
+  std::size_t done = 0;
+  while (done < v.count) {
+    if (count_ % stream::kChunkSamples == 0) {
+      inputs_.emplace_back().reserve(din * stream::kChunkSamples);
+      values_.emplace_back().reserve(dout * stream::kChunkSamples);
+      if (has_intervals_) {
+        lower_.emplace_back().reserve(dout * stream::kChunkSamples);
+        upper_.emplace_back().reserve(dout * stream::kChunkSamples);
+      }
+    }
+    const std::size_t room = stream::kChunkSamples - count_ % stream::kChunkSamples;
+    const std::size_t n = std::min(room, v.count - done);
+    const double* in = v.inputs.data() + done * din;
+    const double* y = v.values.data() + done * dout;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < din; ++k) {
+        const double x = in[i * din + k];
+        if (!std::isfinite(x))
+          throw DataError(sample_name(count_ + i) + " has coordinate " + std::to_string(k + 1) +
+                          " = " + number(x) + ", which is not finite; clip or fix the data");
+        input_min_[k] = std::min(input_min_[k], x);
+        input_max_[k] = std::max(input_max_[k], x);
+      }
+      for (std::size_t c = 0; c < dout; ++c)
+        if (!std::isfinite(y[i * dout + c]))
+          throw DataError(sample_name(count_ + i) + " has value " + number(y[i * dout + c]) +
+                          " in channel " + std::to_string(c + 1) +
+                          ", which is not finite; clip or fix the data before fitting");
+    }
+    inputs_.back().insert(inputs_.back().end(), in, in + n * din);
+    values_.back().insert(values_.back().end(), y, y + n * dout);
+    if (has_intervals_) {
+      const double* lo = v.lower.data() + done * dout;
+      const double* up = v.upper.data() + done * dout;
+      for (std::size_t i = 0; i < n * dout; ++i) {
+        if (std::isfinite(lo[i]) && std::isfinite(up[i]) && lo[i] <= up[i]) continue;
+        const std::string where =
+            sample_name(count_ + i / dout) + ", channel " + std::to_string(i % dout + 1);
+        if (!std::isfinite(lo[i]) || !std::isfinite(up[i]))
+          throw DataError(where + " has an interval bound that is not finite [" + number(lo[i]) +
+                          ", " + number(up[i]) + "]");
+        throw DataError(where + " has a lower bound " + number(lo[i]) +
+                        " above its upper bound " + number(up[i]) + "; swap or fix the bounds");
+      }
+      lower_.back().insert(lower_.back().end(), lo, lo + n * dout);
+      upper_.back().insert(upper_.back().end(), up, up + n * dout);
+    }
+    count_ += n;
+    done += n;
+  }
+}
+
+bool RationalData::read(stream::StreamReader& reader) { return stream::copy_dataset(reader, *this); }
+
+RationalData RationalData::from_samples(const stream::Header& header, const stream::SampleBlock& samples) {
+  RationalData d;
+  stream::copy_dataset(header, samples, d);
+  return d;
+}
+
+stream::SampleView RationalData::block(std::size_t b) const {
+  stream::SampleView v;
+  v.dim_in = dim_in();
+  v.dim_out = channels();
+  v.count = values_[b].size() / static_cast<std::size_t>(channels());
+  v.inputs = inputs_[b];
+  v.values = values_[b];
+  if (has_intervals_) {
+    v.lower = lower_[b];
+    v.upper = upper_[b];
+  }
+  return v;
+}
+
+void RationalData::make_intervals(double dt, IntervalWidth width) {
+  if (!std::isfinite(dt) || dt < 0)
+    throw UsageError(std::string(width == IntervalWidth::kAbsolute ? "--dt" : "--dt-relative") +
+                     " must be a finite number at least 0, not " + number(dt));
+  lower_.resize(values_.size());
+  upper_.resize(values_.size());
+  for (std::size_t b = 0; b < values_.size(); ++b) {
+    const auto& y = values_[b];
+    lower_[b].resize(y.size());
+    upper_[b].resize(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      const double h = width == IntervalWidth::kAbsolute ? dt : dt * std::abs(y[i]);
+      lower_[b][i] = y[i] - h;
+      upper_[b][i] = y[i] + h;
+    }
+  }
+  has_intervals_ = true;
+  header_.confidence = stream::Confidence::kSymmetric;
+}
+
+RationalFunction function_for_data(const RationalData& data, Basis basis, int numerator_terms,
+                                   int denominator_terms) {
+  if (data.count() == 0) throw DataError("the data holds no sample to fit");
+  std::vector<double> min = data.input_min(), max = data.input_max();
+  for (std::size_t k = 0; k < min.size(); ++k)
+    if (!(min[k] < max[k])) {
+      min[k] -= 0.5;
+      max[k] += 0.5;
+    }
+  return RationalFunction(basis, data.dim_in(), data.channels(), numerator_terms,
+                          denominator_terms, std::move(min), std::move(max));
+}
+
+}  // namespace alta::rational
