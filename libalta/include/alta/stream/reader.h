@@ -21,7 +21,6 @@
 #include <memory>
 #include <string>
 
-#include "alta/stream/dump.h"
 #include "alta/stream/header.h"
 #include "alta/stream/samples.h"
 
@@ -29,6 +28,8 @@ namespace alta::stream {
 
 // A model frame, opaque here: alta::model reads its content.
 class ModelFrame;
+// Any frame as read, opaque here: the stream module's dump reads it.
+class RawFrame;
 
 class StreamReader {
  public:
@@ -63,13 +64,14 @@ class StreamReader {
   // Called with every model frame; without a handler they are skipped.
   void set_model_handler(std::function<void(const ModelFrame&)> handler);
 
+  // Called with every frame as it is read, before the reader interprets
+  // it (alta-dump prints them all).
+  void set_frame_observer(std::function<void(const RawFrame&)> observer);
+
   class Impl;
 
  private:
-  friend void dump_stream(const std::string&, DumpFormat,
-                          const std::function<void(const std::string&)>&);
   std::unique_ptr<Impl> impl_;
 };
-
 
 }  // namespace alta::stream
