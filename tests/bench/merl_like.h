@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/fit/rational_data.h"
 #include "alta/stream/sink.h"
 

@@ -6,7 +6,8 @@
 #include <random>
 
 #include "alta/error.h"
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_reader.h"
+#include "alta/io/alta_data_writer.h"
 #include "alta/stream/sink.h"
 #include "test_util.h"
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/fit/dca.h"
 #include "alta/fit/least_squares.h"
 #include "alta/fit/vertical_segments.h"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/fit/least_squares.h"
 #include "alta/stream/sink.h"
 #include "rational_test_data.h"

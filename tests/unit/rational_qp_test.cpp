@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/fit/qp.h"
 #include "alta/fit/vertical_segments.h"
 #include "alta/stream/sink.h"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/param/parametrization.h"
 #include "alta/fit/rational_data.h"
 #include "alta/stream/sink.h"

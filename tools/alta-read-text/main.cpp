@@ -1,6 +1,6 @@
 // alta-read-text: ALTA text or binary data as an alta stream.
 #include "alta/cli/tool.h"
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_reader.h"
 
 int main(int argc, char** argv) {
   alta::cli::Tool tool("alta-read-text", "Read ALTA text or binary data as an alta stream",

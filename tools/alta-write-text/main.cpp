@@ -4,7 +4,7 @@
 
 #include "alta/cli/tool.h"
 #include "alta/error.h"
-#include "alta/io/alta_data.h"
+#include "alta/io/alta_data_writer.h"
 
 namespace {
 

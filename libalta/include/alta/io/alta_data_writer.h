@@ -1,0 +1,51 @@
+// Writing ALTA's data files, text and binary (alta_data_reader.h describes the
+// format): a stream's dataset becomes the header lines, then its samples,
+// so that read_alta_data gives back the same dataset.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "alta/io/fd_writer.h"
+#include "alta/stream/sink.h"
+
+namespace alta::io {
+
+// Writes one dataset as ALTA text, every number in the shortest form that
+// reads back to the same double.
+class AltaTextWriter : public stream::SampleSink {
+ public:
+  explicit AltaTextWriter(int fd, std::string name = "stdout");
+  void begin(const stream::Header& header) override;
+  void append(const stream::SampleView& samples) override;
+  void finish() override;
+
+ private:
+  FdWriter out_;
+  stream::Header header_;
+  int datasets_ = 0;
+};
+
+// Writes one dataset as ALTA binary data. Binary files cannot hold
+// confidence intervals, so a dataset with bounds is refused. When the header
+// does not announce its sample count, samples are spooled to an unlinked
+// temporary file until the count is known, so memory stays bounded.
+class AltaBinaryWriter : public stream::SampleSink {
+ public:
+  explicit AltaBinaryWriter(int fd, std::string name = "stdout");
+  void begin(const stream::Header& header) override;
+  void append(const stream::SampleView& samples) override;
+  void finish() override;
+
+ private:
+  void write_header(std::uint64_t count);
+  FdWriter out_;
+  stream::Header header_;
+  std::uint64_t written_ = 0;
+  int datasets_ = 0;
+  int spool_fd_ = -1;
+  std::unique_ptr<FdWriter> spool_;
+};
+
+}  // namespace alta::io
