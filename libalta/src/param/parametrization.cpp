@@ -1,8 +1,8 @@
 // Conversions between ALTA's parametrizations and direction pairs.
 //
 // Every conversion goes through the pair (V, L) = (wo, wi), packed V first as
-// ALTA does. The switch on the parametrization runs once per call; each case
-// is a loop over samples whose body is inlined, with no allocation.
+// ALTA does. A table gives each parametrization its pair of batch loops,
+// chosen once per call; each loop's body is inlined, with no allocation.
 //
 // Angles come from atan2 of a sine and a cosine, never from acos: acos loses
 // half the digits near 0 and pi, which is where half vectors of measured
@@ -24,6 +24,7 @@
 
 #include "alta/error.h"
 #include "param/cos_sin.h"
+#include "util/text.h"
 
 namespace alta::param {
 namespace {
@@ -653,18 +654,6 @@ constexpr int dimension_of(Parametrization p) {
   return kInfo[static_cast<std::size_t>(p)].dimension;
 }
 
-bool equals_ignoring_case(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i];
-    char y = b[i];
-    if (x >= 'a' && x <= 'z') x = static_cast<char>(x - 'a' + 'A');
-    if (y >= 'a' && y <= 'z') y = static_cast<char>(y - 'a' + 'A');
-    if (x != y) return false;
-  }
-  return true;
-}
-
 template <Parametrization kP, void (*kConvert)(const double*, double*)>
 void to_pairs(const double* coords, std::size_t n, double* directions) {
   constexpr std::size_t kDim = dimension_of(kP);
@@ -688,6 +677,64 @@ void from_pairs(const double* directions, std::size_t n, double* coords) {
                   "of directions)");
 }
 
+// Every conversion, in enum order: the pair of batch loops of each
+// directional parametrization (CARTESIAN's are copies; UNKNOWN_INPUT has
+// none). One indirect call per batch, then a loop whose body is inlined.
+struct Conversion {
+  Parametrization parametrization;
+  void (*to_directions)(const double* coords, std::size_t n, double* directions);
+  void (*from_directions)(const double* directions, std::size_t n, double* coords);
+};
+
+void copy_pairs(const double* from, std::size_t n, double* to) {
+  if (n > 0) std::memmove(to, from, n * kCartesianDim * sizeof(double));
+}
+
+constexpr std::array<Conversion, kInfo.size()> kConversions = {{
+    {P::kUnknownInput, nullptr, nullptr},
+    {P::kCosTh, to_pairs<P::kCosTh, cos_th_to>, from_pairs<P::kCosTh, cos_th_from>},
+    {P::kCosTk, to_pairs<P::kCosTk, cos_tk_to>, from_pairs<P::kCosTk, cos_tk_from>},
+    {P::kCosTlv, to_pairs<P::kCosTlv, cos_tlv_to>, from_pairs<P::kCosTlv, cos_tlv_from>},
+    {P::kCosTlr, to_pairs<P::kCosTlr, cos_tlr_to>, from_pairs<P::kCosTlr, cos_tlr_from>},
+    {P::kRusinThTd, to_pairs<P::kRusinThTd, rusin_th_td_to>, from_pairs<P::kRusinThTd, rusin_th_td_from>},
+    {P::kCosThTd, to_pairs<P::kCosThTd, cos_th_td_to>, from_pairs<P::kCosThTd, cos_th_td_from>},
+    {P::kIsotropicTvProjDphi, to_pairs<P::kIsotropicTvProjDphi, isotropic_tv_proj_dphi_to>, from_pairs<P::kIsotropicTvProjDphi, isotropic_tv_proj_dphi_from>},
+    {P::kStark2d, to_pairs<P::kStark2d, stark_2d_to>, from_pairs<P::kStark2d, stark_2d_from>},
+    {P::kNeumann2d, to_pairs<P::kNeumann2d, neumann_2d_to>, from_pairs<P::kNeumann2d, neumann_2d_from>},
+    {P::kRusinThTdPd, to_pairs<P::kRusinThTdPd, rusin_th_td_pd_to>, from_pairs<P::kRusinThTdPd, rusin_th_td_pd_from>},
+    {P::kIsotropicTvTlDphi, to_pairs<P::kIsotropicTvTlDphi, isotropic_tv_tl_dphi_to>, from_pairs<P::kIsotropicTvTlDphi, isotropic_tv_tl_dphi_from>},
+    {P::kRusinVh, to_pairs<P::kRusinVh, rusin_vh_to>, from_pairs<P::kRusinVh, rusin_vh_from>},
+    {P::kSchlickVk, to_pairs<P::kSchlickVk, schlick_vk_to>, from_pairs<P::kSchlickVk, schlick_vk_from>},
+    {P::kIsotropicTlTvProjDphi, to_pairs<P::kIsotropicTlTvProjDphi, isotropic_tl_tv_proj_dphi_to>, from_pairs<P::kIsotropicTlTvProjDphi, isotropic_tl_tv_proj_dphi_from>},
+    {P::kSchlickTlTkProjDphi, to_pairs<P::kSchlickTlTkProjDphi, schlick_tl_tk_proj_dphi_to>, from_pairs<P::kSchlickTlTkProjDphi, schlick_tl_tk_proj_dphi_from>},
+    {P::kRetroTlTvlProjDphi, to_pairs<P::kRetroTlTvlProjDphi, retro_tl_tvl_proj_dphi_to>, from_pairs<P::kRetroTlTvlProjDphi, retro_tl_tvl_proj_dphi_from>},
+    {P::kStark3d, to_pairs<P::kStark3d, stark_3d_to>, from_pairs<P::kStark3d, stark_3d_from>},
+    {P::kNeumann3d, to_pairs<P::kNeumann3d, neumann_3d_to>, from_pairs<P::kNeumann3d, neumann_3d_from>},
+    {P::kRusinThPhTdPd, to_pairs<P::kRusinThPhTdPd, rusin_th_ph_td_pd_to>, from_pairs<P::kRusinThPhTdPd, rusin_th_ph_td_pd_from>},
+    {P::kRusinThPhTd, to_pairs<P::kRusinThPhTd, rusin_th_ph_td_to>, from_pairs<P::kRusinThPhTd, rusin_th_ph_td_from>},
+    {P::kRusinVhVd, to_pairs<P::kRusinVhVd, rusin_vh_vd_to>, from_pairs<P::kRusinVhVd, rusin_vh_vd_from>},
+    {P::kSchlickTkPk, to_pairs<P::kSchlickTkPk, schlick_tk_pk_to>, from_pairs<P::kSchlickTkPk, schlick_tk_pk_from>},
+    {P::kIsotropicTvTl, to_pairs<P::kIsotropicTvTl, isotropic_tv_tl_to>, from_pairs<P::kIsotropicTvTl, isotropic_tv_tl_from>},
+    {P::kIsotropicTdPd, to_pairs<P::kIsotropicTdPd, isotropic_td_pd_to>, from_pairs<P::kIsotropicTdPd, isotropic_td_pd_from>},
+    {P::kSphericalTlPlTvPv, to_pairs<P::kSphericalTlPlTvPv, spherical_tl_pl_tv_pv_to>, from_pairs<P::kSphericalTlPlTvPv, spherical_tl_pl_tv_pv_from>},
+    {P::kStereographic, to_pairs<P::kStereographic, stereographic_to>, from_pairs<P::kStereographic, stereographic_from>},
+    {P::kCartesian, copy_pairs, copy_pairs},
+}};
+
+constexpr bool conversions_are_in_enum_order() {
+  for (std::size_t i = 0; i < kConversions.size(); ++i) {
+    if (static_cast<std::size_t>(kConversions[i].parametrization) != i) return false;
+  }
+  return true;
+}
+static_assert(conversions_are_in_enum_order());
+
+const Conversion* conversion_of(Parametrization p) {
+  const auto index = static_cast<std::size_t>(p);
+  if (index >= kConversions.size() || !kConversions[index].to_directions) return nullptr;
+  return &kConversions[index];
+}
+
 }  // namespace
 
 std::span<const Parametrization> all_parametrizations() { return kAll; }
@@ -699,11 +746,11 @@ std::string_view name(Parametrization p) {
 
 std::optional<Parametrization> parse_parametrization(std::string_view text) {
   for (const Info& info : kInfo) {
-    if (equals_ignoring_case(text, info.name)) return info.parametrization;
+    if (util::iequals(text, info.name)) return info.parametrization;
   }
-  if (equals_ignoring_case(text, "UNKNOWN")) return P::kUnknownInput;
+  if (util::iequals(text, "UNKNOWN")) return P::kUnknownInput;
   // ALTA's name table spells SCHLICK_VK this way, so ALTA writes it in files.
-  if (equals_ignoring_case(text, "SCHLICK_VH")) return P::kSchlickVk;
+  if (util::iequals(text, "SCHLICK_VH")) return P::kSchlickVk;
   return std::nullopt;
 }
 
@@ -713,133 +760,15 @@ int dimension(Parametrization p) {
 }
 
 void to_cartesian(Parametrization p, const double* coords, std::size_t n, double* directions) {
-  switch (p) {
-    case P::kCosTh:
-      return to_pairs<P::kCosTh, cos_th_to>(coords, n, directions);
-    case P::kCosTk:
-      return to_pairs<P::kCosTk, cos_tk_to>(coords, n, directions);
-    case P::kCosTlv:
-      return to_pairs<P::kCosTlv, cos_tlv_to>(coords, n, directions);
-    case P::kCosTlr:
-      return to_pairs<P::kCosTlr, cos_tlr_to>(coords, n, directions);
-    case P::kRusinThTd:
-      return to_pairs<P::kRusinThTd, rusin_th_td_to>(coords, n, directions);
-    case P::kCosThTd:
-      return to_pairs<P::kCosThTd, cos_th_td_to>(coords, n, directions);
-    case P::kIsotropicTvProjDphi:
-      return to_pairs<P::kIsotropicTvProjDphi, isotropic_tv_proj_dphi_to>(coords, n, directions);
-    case P::kStark2d:
-      return to_pairs<P::kStark2d, stark_2d_to>(coords, n, directions);
-    case P::kNeumann2d:
-      return to_pairs<P::kNeumann2d, neumann_2d_to>(coords, n, directions);
-    case P::kRusinThTdPd:
-      return to_pairs<P::kRusinThTdPd, rusin_th_td_pd_to>(coords, n, directions);
-    case P::kIsotropicTvTlDphi:
-      return to_pairs<P::kIsotropicTvTlDphi, isotropic_tv_tl_dphi_to>(coords, n, directions);
-    case P::kRusinVh:
-      return to_pairs<P::kRusinVh, rusin_vh_to>(coords, n, directions);
-    case P::kSchlickVk:
-      return to_pairs<P::kSchlickVk, schlick_vk_to>(coords, n, directions);
-    case P::kIsotropicTlTvProjDphi:
-      return to_pairs<P::kIsotropicTlTvProjDphi, isotropic_tl_tv_proj_dphi_to>(coords, n,
-                                                                               directions);
-    case P::kSchlickTlTkProjDphi:
-      return to_pairs<P::kSchlickTlTkProjDphi, schlick_tl_tk_proj_dphi_to>(coords, n, directions);
-    case P::kRetroTlTvlProjDphi:
-      return to_pairs<P::kRetroTlTvlProjDphi, retro_tl_tvl_proj_dphi_to>(coords, n, directions);
-    case P::kStark3d:
-      return to_pairs<P::kStark3d, stark_3d_to>(coords, n, directions);
-    case P::kNeumann3d:
-      return to_pairs<P::kNeumann3d, neumann_3d_to>(coords, n, directions);
-    case P::kRusinThPhTdPd:
-      return to_pairs<P::kRusinThPhTdPd, rusin_th_ph_td_pd_to>(coords, n, directions);
-    case P::kRusinThPhTd:
-      return to_pairs<P::kRusinThPhTd, rusin_th_ph_td_to>(coords, n, directions);
-    case P::kRusinVhVd:
-      return to_pairs<P::kRusinVhVd, rusin_vh_vd_to>(coords, n, directions);
-    case P::kSchlickTkPk:
-      return to_pairs<P::kSchlickTkPk, schlick_tk_pk_to>(coords, n, directions);
-    case P::kIsotropicTvTl:
-      return to_pairs<P::kIsotropicTvTl, isotropic_tv_tl_to>(coords, n, directions);
-    case P::kIsotropicTdPd:
-      return to_pairs<P::kIsotropicTdPd, isotropic_td_pd_to>(coords, n, directions);
-    case P::kSphericalTlPlTvPv:
-      return to_pairs<P::kSphericalTlPlTvPv, spherical_tl_pl_tv_pv_to>(coords, n, directions);
-    case P::kStereographic:
-      return to_pairs<P::kStereographic, stereographic_to>(coords, n, directions);
-    case P::kCartesian:
-      if (n > 0) std::memmove(directions, coords, n * kCartesianDim * sizeof(double));
-      return;
-    case P::kUnknownInput:
-      break;
-  }
-  throw_not_directional(p);
+  const Conversion* c = conversion_of(p);
+  if (!c) throw_not_directional(p);
+  c->to_directions(coords, n, directions);
 }
 
 void from_cartesian(Parametrization p, const double* directions, std::size_t n, double* coords) {
-  switch (p) {
-    case P::kCosTh:
-      return from_pairs<P::kCosTh, cos_th_from>(directions, n, coords);
-    case P::kCosTk:
-      return from_pairs<P::kCosTk, cos_tk_from>(directions, n, coords);
-    case P::kCosTlv:
-      return from_pairs<P::kCosTlv, cos_tlv_from>(directions, n, coords);
-    case P::kCosTlr:
-      return from_pairs<P::kCosTlr, cos_tlr_from>(directions, n, coords);
-    case P::kRusinThTd:
-      return from_pairs<P::kRusinThTd, rusin_th_td_from>(directions, n, coords);
-    case P::kCosThTd:
-      return from_pairs<P::kCosThTd, cos_th_td_from>(directions, n, coords);
-    case P::kIsotropicTvProjDphi:
-      return from_pairs<P::kIsotropicTvProjDphi, isotropic_tv_proj_dphi_from>(directions, n,
-                                                                              coords);
-    case P::kStark2d:
-      return from_pairs<P::kStark2d, stark_2d_from>(directions, n, coords);
-    case P::kNeumann2d:
-      return from_pairs<P::kNeumann2d, neumann_2d_from>(directions, n, coords);
-    case P::kRusinThTdPd:
-      return from_pairs<P::kRusinThTdPd, rusin_th_td_pd_from>(directions, n, coords);
-    case P::kIsotropicTvTlDphi:
-      return from_pairs<P::kIsotropicTvTlDphi, isotropic_tv_tl_dphi_from>(directions, n, coords);
-    case P::kRusinVh:
-      return from_pairs<P::kRusinVh, rusin_vh_from>(directions, n, coords);
-    case P::kSchlickVk:
-      return from_pairs<P::kSchlickVk, schlick_vk_from>(directions, n, coords);
-    case P::kIsotropicTlTvProjDphi:
-      return from_pairs<P::kIsotropicTlTvProjDphi, isotropic_tl_tv_proj_dphi_from>(directions, n,
-                                                                                   coords);
-    case P::kSchlickTlTkProjDphi:
-      return from_pairs<P::kSchlickTlTkProjDphi, schlick_tl_tk_proj_dphi_from>(directions, n,
-                                                                               coords);
-    case P::kRetroTlTvlProjDphi:
-      return from_pairs<P::kRetroTlTvlProjDphi, retro_tl_tvl_proj_dphi_from>(directions, n, coords);
-    case P::kStark3d:
-      return from_pairs<P::kStark3d, stark_3d_from>(directions, n, coords);
-    case P::kNeumann3d:
-      return from_pairs<P::kNeumann3d, neumann_3d_from>(directions, n, coords);
-    case P::kRusinThPhTdPd:
-      return from_pairs<P::kRusinThPhTdPd, rusin_th_ph_td_pd_from>(directions, n, coords);
-    case P::kRusinThPhTd:
-      return from_pairs<P::kRusinThPhTd, rusin_th_ph_td_from>(directions, n, coords);
-    case P::kRusinVhVd:
-      return from_pairs<P::kRusinVhVd, rusin_vh_vd_from>(directions, n, coords);
-    case P::kSchlickTkPk:
-      return from_pairs<P::kSchlickTkPk, schlick_tk_pk_from>(directions, n, coords);
-    case P::kIsotropicTvTl:
-      return from_pairs<P::kIsotropicTvTl, isotropic_tv_tl_from>(directions, n, coords);
-    case P::kIsotropicTdPd:
-      return from_pairs<P::kIsotropicTdPd, isotropic_td_pd_from>(directions, n, coords);
-    case P::kSphericalTlPlTvPv:
-      return from_pairs<P::kSphericalTlPlTvPv, spherical_tl_pl_tv_pv_from>(directions, n, coords);
-    case P::kStereographic:
-      return from_pairs<P::kStereographic, stereographic_from>(directions, n, coords);
-    case P::kCartesian:
-      if (n > 0) std::memmove(coords, directions, n * kCartesianDim * sizeof(double));
-      return;
-    case P::kUnknownInput:
-      break;
-  }
-  throw_not_directional(p);
+  const Conversion* c = conversion_of(p);
+  if (!c) throw_not_directional(p);
+  c->from_directions(directions, n, coords);
 }
 
 }  // namespace alta::param
