@@ -31,6 +31,8 @@ add_custom_command(
   COMMENT "Compiling format/alta.capnp")
 
 set(ALTA_LAYER_ROOT ${CMAKE_CURRENT_BINARY_DIR}/layers)
+# "module: modules it uses", one line each, for tests/layering/check.sh.
+file(WRITE ${ALTA_LAYER_ROOT}/modules.txt "")
 set(ALTA_MODULE_TARGETS "")
 set(ALTA_MODULE_NAMES "")
 
@@ -73,6 +75,8 @@ function(alta_module name)
     # The generated header must exist before anything includes it.
     add_dependencies(${target} alta_schema)
   endif()
+  string(JOIN " " uses ${arg_USES})
+  file(APPEND ${ALTA_LAYER_ROOT}/modules.txt "${name}: ${uses}\n")
   set(ALTA_MODULE_NAMES ${ALTA_MODULE_NAMES} ${name} PARENT_SCOPE)
   set(ALTA_MODULE_TARGETS ${ALTA_MODULE_TARGETS} ${target} PARENT_SCOPE)
 endfunction()

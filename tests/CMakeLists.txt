@@ -26,3 +26,7 @@ set_tests_properties(cli cases docs PROPERTIES
 add_test(NAME compat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat/check.sh ${ALTA_BIN_DIR})
 set_tests_properties(compat PROPERTIES
   ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+# The module order: no module's include path reaches a module above it, and
+# a wrong include fails to compile.
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.sh
+         ${CMAKE_BINARY_DIR} ${CMAKE_CXX_COMPILER})
