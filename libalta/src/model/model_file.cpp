@@ -19,7 +19,7 @@
 #include "alta/stream/reader.h"
 #include "io/input_file.h"
 #include "model/alta_function.h"
-#include "stream/model_frame.h"
+#include "stream/frames.h"
 #include "stream/sniff.h"
 #include "stream/wire.h"
 #include "util/text.h"

@@ -4,7 +4,7 @@
 #include <capnp/pretty-print.h>
 
 #include "alta/stream/reader.h"
-#include "stream/raw_frame.h"
+#include "stream/frames.h"
 
 namespace alta::stream {
 

@@ -10,8 +10,7 @@
 
 #include "alta/error.h"
 #include "stream/frame_source.h"
-#include "stream/model_frame.h"
-#include "stream/raw_frame.h"
+#include "stream/frames.h"
 #include "stream/sniff.h"
 #include "stream/wire.h"
 
