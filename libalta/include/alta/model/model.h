@@ -10,42 +10,22 @@
 // scalar type, so that the same code gives values and Jacobians.
 #pragma once
 
-#include <array>
-#include <limits>
-#include <new>
-#include <optional>
-#include <type_traits>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/model/component.h"
 #include "alta/model/geometry.h"
+#include "alta/model/origin.h"
+#include "alta/model/rational_model.h"
+#include "alta/model/slots.h"
+#include "alta/model/term.h"
 #include "alta/param/parametrization.h"
-#include "alta/rational/rational_function.h"
-#include "alta/stream/header.h"
 
 namespace alta::model {
-
-struct Parameter {
-  std::string name;
-  std::vector<double> values;  // one (shared) or one per channel
-  double lower = -std::numeric_limits<double>::infinity();
-  double upper = std::numeric_limits<double>::infinity();
-  bool fixed = false;
-  bool shared() const { return values.size() == 1; }
-};
-
-struct ComponentInstance {
-  const Component* component = nullptr;
-  std::string label;  // "beckmann", or "beckmann_2" for a second one
-  std::vector<Parameter> parameters;
-};
-
-struct Term {
-  std::vector<ComponentInstance> factors;  // the lobe first, then its factors
-};
 
 // What a fit did, stored with the model it produced.
 struct FitSummary {
@@ -71,22 +51,6 @@ struct FitSummary {
   // prints them as warnings); not stored in the model file.
   std::vector<std::string> warnings;
   bool empty() const { return fitter.empty(); }
-};
-
-// A model that is a rational function of the coordinates of a
-// parametrization (alta-fit --fitter rational-*), instead of a sum of
-// analytic terms.
-struct RationalModel {
-  param::Parametrization parametrization = param::Parametrization::kUnknownInput;
-  rational::RationalFunction function;
-};
-
-// Where a model's values live and where it came from.
-struct ModelOrigin {
-  param::OutputKind output_kind = param::OutputKind::kUnspecified;
-  param::Units units = param::Units::kUnspecified;
-  std::vector<std::string> history;
-  std::vector<stream::MetadataEntry> metadata;
 };
 
 class Model {
@@ -183,26 +147,6 @@ class Model {
   // other parameter shared across channels.
   std::vector<bool> scaled_shape_;
 };
-
-inline constexpr int kMaxComponentParameters = 16;
-inline constexpr std::size_t kMaxCachedShapes = 8;
-
-namespace detail {
-// Storage for up to N values of T, constructed only when assigned: a Jet
-// zeroes its derivatives when default-constructed, and the model's inner
-// loop would otherwise spend most of its time zeroing slots it never reads.
-template <class T, std::size_t N>
-struct Slots {
-  union {
-    T v[N];
-  };
-  Slots() {}
-  ~Slots() {}
-  void set(std::size_t i, const T& value) { new (&v[i]) T(value); }
-  T* data() { return v; }
-  const T& operator[](std::size_t i) const { return v[i]; }
-};
-}  // namespace detail
 
 template <class T>
 void Model::evaluate(const T* x, const Geometry& g, T* out) const {
