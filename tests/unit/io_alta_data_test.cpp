@@ -94,7 +94,8 @@ TEST(AltaText, KeepsNoParamOutAndUnknownInput) {
 TEST(AltaText, ErrorsNameTheLineAndTheFix) {
   EXPECT_NE(error_of("1 2\n").find("no #DIM"), std::string::npos);
   EXPECT_NE(error_of("#DIM 1 1\n1 2\n1\n").find("line 3 has 1 numbers"), std::string::npos);
-  EXPECT_NE(error_of("#DIM 1 1\n1 2 3\n").find("line 2 has more than 2 numbers"), std::string::npos);
+  EXPECT_NE(error_of("#DIM 1 1\n1 2 3\n").find("line 2 has more than 2 numbers"),
+            std::string::npos);
   EXPECT_NE(error_of("#DIM 1 1\n1 nan\n").find("line 2: 'nan' is not a finite number"),
             std::string::npos);
   EXPECT_NE(error_of("#DIM 1 1\n1 inf\n").find("not a finite"), std::string::npos);

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/merl.h"
 #include "alta/filter/reparametrize.h"
+#include "alta/io/merl.h"
 #include "alta/stream/sink.h"
 #include "test_util.h"
 
@@ -36,7 +36,8 @@ std::string make_merl(std::size_t* valid_cells) {
         const int kk = j == 0 ? 0 : k;
         const bool invalid = (i + j + kk) % 7 == 0;
         for (int c = 0; c < 3; ++c)
-          planes[c * kMerlCells + cell] = invalid ? -1.0 : 0.001 * (i + 1) * (c + 1) + j * 1e-5 + kk * 1e-7;
+          planes[c * kMerlCells + cell] =
+              invalid ? -1.0 : 0.001 * (i + 1) * (c + 1) + j * 1e-5 + kk * 1e-7;
         *valid_cells += !invalid;
       }
   std::memcpy(bytes.data() + 12, planes.data(), planes.size() * sizeof(double));

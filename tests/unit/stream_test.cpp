@@ -1,18 +1,16 @@
+#include <capnp/message.h>
+#include <capnp/serialize.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <capnp/message.h>
-#include <capnp/serialize.h>
-
 #include <thread>
-
-#include "format/alta.capnp.h"
 
 #include "alta/error.h"
 #include "alta/filter/clip.h"
 #include "alta/stream/reader.h"
 #include "alta/stream/sink.h"
 #include "alta/stream/writer.h"
+#include "format/alta.capnp.h"
 #include "test_util.h"
 
 namespace alta::stream {
@@ -34,10 +32,12 @@ Header rgb_header() {
 
 SampleBlock ramp(std::size_t n, const Header& h) {
   SampleBlock b(h.dim_in, h.dim_out, h.has_bounds());
-  std::vector<double> in(static_cast<std::size_t>(h.dim_in)), val(static_cast<std::size_t>(h.dim_out));
+  std::vector<double> in(static_cast<std::size_t>(h.dim_in)),
+      val(static_cast<std::size_t>(h.dim_out));
   std::vector<double> lo(val.size()), up(val.size());
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < in.size(); ++k) in[k] = static_cast<double>(i) + 0.125 * static_cast<double>(k);
+    for (std::size_t k = 0; k < in.size(); ++k)
+      in[k] = static_cast<double>(i) + 0.125 * static_cast<double>(k);
     for (std::size_t c = 0; c < val.size(); ++c) {
       val[c] = 1.0 / (1.0 + static_cast<double>(i + c));
       lo[c] = val[c] - 0.5;
@@ -117,7 +117,8 @@ TEST(Stream, ReadsFromAPipeThroughOneBuffer) {
     std::size_t done = 0;
     while (done < bytes.size()) {
       // Odd-sized writes, so frames straddle the reader's reads.
-      auto n = ::write(fds[1], bytes.data() + done, std::min<std::size_t>(4093, bytes.size() - done));
+      auto n =
+          ::write(fds[1], bytes.data() + done, std::min<std::size_t>(4093, bytes.size() - done));
       if (n <= 0) break;
       done += static_cast<std::size_t>(n);
     }

@@ -11,10 +11,9 @@ int main(int argc, char** argv) {
                       "Cap'n Proto's text form instead of JSON (one frame per line)");
   return tool.run(argc, argv, [&] {
     alta::io::FdWriter out(tool.output_fd());
-    alta::stream::dump_stream(tool.input_path(),
-                              text ? alta::stream::DumpFormat::kText
-                                   : alta::stream::DumpFormat::kJson,
-                              [&](const std::string& s) { out.write(s); });
+    alta::stream::dump_stream(
+        tool.input_path(), text ? alta::stream::DumpFormat::kText : alta::stream::DumpFormat::kJson,
+        [&](const std::string& s) { out.write(s); });
     out.flush();
   });
 }

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
     alta::io::FdWriter out(tool.output_fd());
     const auto& all = summarizer.summaries();
     for (std::size_t i = 0; i < all.size(); ++i) {
-      if (all.size() > 1) out.write((i ? "\n" : "") + std::string("dataset ") + std::to_string(i + 1) + ":\n");
+      if (all.size() > 1)
+        out.write((i ? "\n" : "") + std::string("dataset ") + std::to_string(i + 1) + ":\n");
       out.write(alta::stats::format_summary(all[i]));
     }
     out.flush();

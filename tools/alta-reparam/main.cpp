@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
   alta::cli::Tool tool("alta-reparam",
                        "Convert a stream's input coordinates to another parametrization");
   Options options;
-  tool.app().add_option("--to", options.to, "Target parametrization (ALTA name, any case)")
+  tool.app()
+      .add_option("--to", options.to, "Target parametrization (ALTA name, any case)")
       ->type_name("NAME");
   tool.app().add_flag("--list", options.list,
                       "List the parametrizations and their dimensions, then exit");

@@ -25,8 +25,7 @@ enum class ExitCode : int {
 
 class Error : public std::runtime_error {
  public:
-  Error(ExitCode code, const std::string& message)
-      : std::runtime_error(message), code_(code) {}
+  Error(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
   ExitCode code() const { return code_; }
 
  private:
@@ -47,8 +46,7 @@ struct NoInputError : Error {
 };
 // An output file that cannot be created, or a refused destination.
 struct CannotCreateError : Error {
-  explicit CannotCreateError(const std::string& m)
-      : Error(ExitCode::kCannotCreate, m) {}
+  explicit CannotCreateError(const std::string& m) : Error(ExitCode::kCannotCreate, m) {}
 };
 // A failed read or write on an open file.
 struct IoError : Error {

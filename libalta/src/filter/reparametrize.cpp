@@ -13,8 +13,10 @@ void Reparametrizer::begin(const stream::Header& header) {
   if (!param::is_directional(to_))
     throw UsageError("cannot convert to UNKNOWN_INPUT: it names no directions");
   if (!param::is_directional(header.parametrization))
-    throw DataError("the data's parametrization is UNKNOWN_INPUT: its inputs are not "
-                    "directions, so they cannot be converted to " + std::string(param::name(to_)));
+    throw DataError(
+        "the data's parametrization is UNKNOWN_INPUT: its inputs are not "
+        "directions, so they cannot be converted to " +
+        std::string(param::name(to_)));
   from_ = header.parametrization;
   stream::Header out = header;
   out.parametrization = to_;

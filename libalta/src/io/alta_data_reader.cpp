@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "alta/error.h"
+#include "alta/io/number_format.h"
 #include "alta/stream/writer.h"
 #include "io/input_file.h"
-#include "alta/io/number_format.h"
 #include "stream/sniff.h"
 #include "util/text.h"
 
@@ -54,9 +54,7 @@ struct ParsedHeader {
 // of the header (the first data line).
 void parse_header_line(std::string_view line, ParsedHeader& p, const InputFile& in) {
   auto [key, rest] = split_key(line);
-  auto bad = [&](const std::string& what) {
-    return DataError(line_ref(in) + ": " + what);
-  };
+  auto bad = [&](const std::string& what) { return DataError(line_ref(in) + ": " + what); };
   auto to_int = [&](std::string_view s, const char* what) -> long long {
     long long v = 0;
     s = util::trim(s);
@@ -154,7 +152,7 @@ void complete_header(ParsedHeader& p, const InputFile& in) {
     throw DataError(in.name() + " has no #DIM line: ALTA data needs '#DIM <inputs> <outputs>'" +
                     " before its first sample");
   Header& h = p.header;
-  h.confidence = p.vs == 2 ? Confidence::kAsymmetric
+  h.confidence = p.vs == 2   ? Confidence::kAsymmetric
                  : p.vs == 1 ? Confidence::kSymmetric
                              : Confidence::kNone;
   if (h.output_kind == param::OutputKind::kSpectral && h.wavelengths.empty())
@@ -170,8 +168,7 @@ void complete_header(ParsedHeader& p, const InputFile& in) {
     throw DataError(in.name() + ": " + e.what());
   }
   if (p.binary) {
-    if (p.vs != 0)
-      throw DataError(in.name() + ": ALTA binary data cannot carry #VS intervals");
+    if (p.vs != 0) throw DataError(in.name() + ": ALTA binary data cannot carry #VS intervals");
     if (!util::iequals(p.precision, "ieee754-double"))
       throw DataError(in.name() + ": unsupported #PRECISION " + in_quotes(p.precision) +
                       " (only ieee754-double)");
@@ -183,12 +180,12 @@ void complete_header(ParsedHeader& p, const InputFile& in) {
 
 std::string describe_number(std::string_view tok) { return in_quotes(std::string(tok)); }
 
-void read_text_rows(InputFile& in, std::optional<std::string_view> first_line,
-                    const Header& h, stream::SampleSink& sink) {
+void read_text_rows(InputFile& in, std::optional<std::string_view> first_line, const Header& h,
+                    stream::SampleSink& sink) {
   const int din = h.dim_in, dout = h.dim_out;
-  const int extra = h.confidence == Confidence::kAsymmetric ? 2 * dout
+  const int extra = h.confidence == Confidence::kAsymmetric  ? 2 * dout
                     : h.confidence == Confidence::kSymmetric ? dout
-                                                              : 0;
+                                                             : 0;
   const int columns = din + dout + extra;
   std::vector<double> row(static_cast<std::size_t>(columns));
   std::vector<double> lo(static_cast<std::size_t>(dout)), up(static_cast<std::size_t>(dout));
@@ -236,15 +233,16 @@ void read_text_rows(InputFile& in, std::optional<std::string_view> first_line,
       row[static_cast<std::size_t>(n++)] = v;
     }
     if (n != columns)
-      throw DataError(line_ref(in) + " has " + (n > columns ? "more than " : "") +
-                      std::to_string(n > columns ? columns : n) + " numbers; #DIM " +
-                      std::to_string(din) + " " + std::to_string(dout) +
-                      (extra ? " with #VS " + std::to_string(h.confidence == Confidence::kAsymmetric ? 2 : 1)
-                             : std::string()) +
-                      " needs " + std::to_string(columns) +
-                      (extra == 2 * dout ? " (inputs, values, then lower and upper for each channel)"
-                       : extra        ? " (inputs, values, then a half-width for each channel)"
-                                      : " (inputs then values)"));
+      throw DataError(
+          line_ref(in) + " has " + (n > columns ? "more than " : "") +
+          std::to_string(n > columns ? columns : n) + " numbers; #DIM " + std::to_string(din) +
+          " " + std::to_string(dout) +
+          (extra ? " with #VS " + std::to_string(h.confidence == Confidence::kAsymmetric ? 2 : 1)
+                 : std::string()) +
+          " needs " + std::to_string(columns) +
+          (extra == 2 * dout ? " (inputs, values, then lower and upper for each channel)"
+           : extra           ? " (inputs, values, then a half-width for each channel)"
+                             : " (inputs then values)"));
     const double* val = row.data() + din;
     if (extra) {
       for (int c = 0; c < dout; ++c) {
@@ -254,8 +252,8 @@ void read_text_rows(InputFile& in, std::optional<std::string_view> first_line,
         } else {
           const double dt = row[din + dout + c];
           if (dt < 0)
-            throw DataError(line_ref(in) + ": half-width " + std::to_string(dt) +
-                            " of channel " + std::to_string(c) + " is negative");
+            throw DataError(line_ref(in) + ": half-width " + std::to_string(dt) + " of channel " +
+                            std::to_string(c) + " is negative");
           lo[c] = val[c] - dt;
           up[c] = val[c] + dt;
         }
@@ -279,14 +277,13 @@ void read_binary_rows(InputFile& in, const ParsedHeader& p, stream::SampleSink& 
   std::uint64_t read_count = 0;
   const std::uint64_t want = p.sample_count.value_or(UINT64_MAX);
   while (read_count < want) {
-    const std::size_t n = static_cast<std::size_t>(
-        std::min<std::uint64_t>(want - read_count, stream::kChunkSamples));
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(want - read_count, stream::kChunkSamples));
     const std::size_t got = in.read(rows.data(), n * cols * sizeof(double));
     const std::size_t whole = got / (cols * sizeof(double));
     if (swap) {
       auto* bytes = reinterpret_cast<unsigned char*>(rows.data());
-      for (std::size_t i = 0; i < whole * cols; ++i)
-        std::reverse(bytes + 8 * i, bytes + 8 * i + 8);
+      for (std::size_t i = 0; i < whole * cols; ++i) std::reverse(bytes + 8 * i, bytes + 8 * i + 8);
     }
     block.clear();
     for (std::size_t i = 0; i < whole; ++i) {
@@ -304,10 +301,10 @@ void read_binary_rows(InputFile& in, const ParsedHeader& p, stream::SampleSink& 
       std::string_view tail(reinterpret_cast<const char*>(rows.data()) + whole * cols * 8,
                             got - whole * cols * 8);
       if (p.sample_count || (!tail.empty() && util::trim(tail) != "#END_STREAM"))
-        throw DataError("truncated ALTA binary data: " + in.name() + " holds " +
-                        std::to_string(read_count) + " whole samples" +
-                        (p.sample_count ? " but #SAMPLE_COUNT says " + std::to_string(want)
-                                        : std::string()));
+        throw DataError(
+            "truncated ALTA binary data: " + in.name() + " holds " + std::to_string(read_count) +
+            " whole samples" +
+            (p.sample_count ? " but #SAMPLE_COUNT says " + std::to_string(want) : std::string()));
       break;
     }
   }
@@ -345,7 +342,8 @@ void read_alta_data(const std::string& path, stream::SampleSink& sink) {
   sink.begin(p.header);
   if (p.binary) {
     if (first_data)
-      throw DataError(line_ref(in) + ": text rows in ALTA binary data; the header must end "
+      throw DataError(line_ref(in) +
+                      ": text rows in ALTA binary data; the header must end "
                       "with #ALTA_END_HEADER or #BEGIN_STREAM before the binary samples");
     read_binary_rows(in, p, sink);
   } else {

@@ -28,8 +28,8 @@ void write_header_lines(FdWriter& out, const Header& h, bool binary, std::uint64
   if (!out_name.empty()) s += "#PARAM_OUT " + out_name + "\n";
   // ALTA's names fold units into the kind; say the units when they differ
   // from what the name implies, so that nothing is lost on reading back.
-  const auto implied = out_name.empty() ? param::OutputDescription{}
-                                        : *param::parse_alta_output(out_name);
+  const auto implied =
+      out_name.empty() ? param::OutputDescription{} : *param::parse_alta_output(out_name);
   if (implied.kind != h.output_kind)
     s += "#OUTPUT_KIND " + std::string(param::name(h.output_kind)) + "\n";
   if (implied.units != h.units) s += "#UNITS " + std::string(param::name(h.units)) + "\n";
@@ -43,9 +43,10 @@ void write_header_lines(FdWriter& out, const Header& h, bool binary, std::uint64
     s += std::string("#ENDIAN ") + (std::endian::native == std::endian::big ? "big" : "little") +
          "\n#PRECISION ieee754-double\n#SAMPLE_COUNT " + std::to_string(count) + "\n";
   } else {
-    s += "#VS " + std::to_string(h.confidence == Confidence::kAsymmetric ? 2
-                                 : h.confidence == Confidence::kSymmetric ? 1
-                                                                          : 0) +
+    s += "#VS " +
+         std::to_string(h.confidence == Confidence::kAsymmetric  ? 2
+                        : h.confidence == Confidence::kSymmetric ? 1
+                                                                 : 0) +
          "\n";
   }
   for (const auto& m : h.metadata) {
@@ -108,22 +109,26 @@ void AltaBinaryWriter::begin(const Header& header) {
   if (++datasets_ > 1)
     throw DataError("the stream holds more than one dataset, and an ALTA binary file holds one");
   if (header.has_bounds())
-    throw DataError("ALTA binary data cannot hold confidence intervals; write ALTA text "
-                    "(alta-write-text without --binary) to keep them");
+    throw DataError(
+        "ALTA binary data cannot hold confidence intervals; write ALTA text "
+        "(alta-write-text without --binary) to keep them");
   header_ = header;
   written_ = 0;
   if (header.sample_count) {
     write_header(*header.sample_count);
   } else {
     std::FILE* f = std::tmpfile();
-    if (!f) throw CannotCreateError(std::string("cannot create a spool file: ") + std::strerror(errno));
+    if (!f)
+      throw CannotCreateError(std::string("cannot create a spool file: ") + std::strerror(errno));
     spool_fd_ = ::dup(::fileno(f));
     std::fclose(f);
     spool_ = std::make_unique<FdWriter>(spool_fd_, "spool file");
   }
 }
 
-void AltaBinaryWriter::write_header(std::uint64_t count) { write_header_lines(out_, header_, true, count); }
+void AltaBinaryWriter::write_header(std::uint64_t count) {
+  write_header_lines(out_, header_, true, count);
+}
 
 void AltaBinaryWriter::append(const stream::SampleView& v) {
   FdWriter& to = spool_ ? *spool_ : out_;

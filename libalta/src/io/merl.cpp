@@ -56,7 +56,8 @@ MerlReadSummary read_merl(const std::string& path, stream::SampleSink& sink,
       found = "its dimensions are " +
               std::to_string(le_int32(reinterpret_cast<const unsigned char*>(head.data()))) + " " +
               std::to_string(le_int32(reinterpret_cast<const unsigned char*>(head.data()) + 4)) +
-              " " + std::to_string(le_int32(reinterpret_cast<const unsigned char*>(head.data()) + 8));
+              " " +
+              std::to_string(le_int32(reinterpret_cast<const unsigned char*>(head.data()) + 8));
     auto guess = stream::guess_content(in.peek(4096));
     if (guess != stream::ContentGuess::kUnknown && guess != stream::ContentGuess::kMerlBinary &&
         guess != stream::ContentGuess::kAltaStream)
@@ -97,7 +98,8 @@ MerlReadSummary read_merl(const std::string& path, stream::SampleSink& sink,
   std::string stem = path == "-" ? std::string("stdin") : path.substr(path.rfind('/') + 1);
   if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
   h.metadata.push_back({"SAMPLE", "\"" + stem + "\""});
-  h.metadata.push_back({"ORIGIN", "\"MERL BRDF binary " + (path == "-" ? std::string("stdin") : path) + "\""});
+  h.metadata.push_back(
+      {"ORIGIN", "\"MERL BRDF binary " + (path == "-" ? std::string("stdin") : path) + "\""});
   sink.begin(h);
 
   MerlReadSummary summary;
@@ -211,7 +213,8 @@ void MerlWriter::finish() {
   const std::int32_t dims[3] = {kMerlThetaHBins, kMerlThetaDBins, kMerlPhiDBins};
   unsigned char le[12];
   for (int d = 0; d < 3; ++d)
-    for (int b = 0; b < 4; ++b) le[4 * d + b] = static_cast<unsigned char>(static_cast<std::uint32_t>(dims[d]) >> (8 * b));
+    for (int b = 0; b < 4; ++b)
+      le[4 * d + b] = static_cast<unsigned char>(static_cast<std::uint32_t>(dims[d]) >> (8 * b));
   out.write(le, sizeof le);
   out.write(grid_.data(), grid_.size() * sizeof(double));
   out.flush();

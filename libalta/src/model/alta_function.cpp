@@ -91,10 +91,10 @@ Model read_alta_function(const std::string& path) {
     // ALTA writes every parameter of channel 0, then of channel 1, ...
     const std::size_t n = c->info().parameters.size();
     if (b.values.size() != n * static_cast<std::size_t>(channels))
-      throw DataError(in.name() + " line " + std::to_string(b.line) + ": " + b.function +
-                      " has " + std::to_string(b.values.size()) + " values; " +
-                      std::to_string(n) + " parameters for " + std::to_string(channels) +
-                      " channels make " + std::to_string(n * static_cast<std::size_t>(channels)));
+      throw DataError(in.name() + " line " + std::to_string(b.line) + ": " + b.function + " has " +
+                      std::to_string(b.values.size()) + " values; " + std::to_string(n) +
+                      " parameters for " + std::to_string(channels) + " channels make " +
+                      std::to_string(n * static_cast<std::size_t>(channels)));
     ComponentInstance inst;
     inst.component = c;
     for (std::size_t k = 0; k < n; ++k) {

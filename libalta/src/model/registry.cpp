@@ -13,12 +13,19 @@ namespace {
 const std::vector<const Component*>& registry() {
   static const std::vector<const Component*> all = [] {
     std::vector<const Component*> v;
-    for (auto family : {&registered::lambert_components, &registered::beckmann_components, &registered::blinn_components, &registered::lafortune_components, &registered::ward_components, &registered::ggx_components, &registered::cook_torrance_components, &registered::abc_components, &registered::sgd_components, &registered::ashikhmin_shirley_components, &registered::disney_components, &registered::retro_components, &registered::fresnel_components, &registered::shadowing_components}) {
+    for (auto family : {&registered::lambert_components, &registered::beckmann_components,
+                        &registered::blinn_components, &registered::lafortune_components,
+                        &registered::ward_components, &registered::ggx_components,
+                        &registered::cook_torrance_components, &registered::abc_components,
+                        &registered::sgd_components, &registered::ashikhmin_shirley_components,
+                        &registered::disney_components, &registered::retro_components,
+                        &registered::fresnel_components, &registered::shadowing_components}) {
       auto members = family();
       v.insert(v.end(), members.begin(), members.end());
     }
-    std::sort(v.begin(), v.end(),
-              [](const Component* a, const Component* b) { return a->info().name < b->info().name; });
+    std::sort(v.begin(), v.end(), [](const Component* a, const Component* b) {
+      return a->info().name < b->info().name;
+    });
     return v;
   }();
   return all;

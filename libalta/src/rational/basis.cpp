@@ -39,9 +39,12 @@ std::span<const Basis> all_bases() { return kBases; }
 
 std::string_view name(Basis basis) {
   switch (basis) {
-    case Basis::kMonomial: return "monomial";
-    case Basis::kLegendre: return "legendre";
-    case Basis::kChebyshev: return "chebyshev";
+    case Basis::kMonomial:
+      return "monomial";
+    case Basis::kLegendre:
+      return "legendre";
+    case Basis::kChebyshev:
+      return "chebyshev";
   }
   return "?";
 }
@@ -138,7 +141,8 @@ void BasisFunctions::evaluate_batch(const double* t, std::size_t n, double* valu
           break;
         case Basis::kLegendre: {
           const double a = 2 * d + 1, b = d, c = d + 1;
-          for (std::size_t i = 0; i < n; ++i) next[i] = (a * x[i] * current[i] - b * previous[i]) / c;
+          for (std::size_t i = 0; i < n; ++i)
+            next[i] = (a * x[i] * current[i] - b * previous[i]) / c;
           break;
         }
         case Basis::kChebyshev:
@@ -149,8 +153,10 @@ void BasisFunctions::evaluate_batch(const double* t, std::size_t n, double* valu
   }
   std::fill(values, values + n, 1.0);
   for (int j = 1; j < size_; ++j) {
-    const double* __restrict parent = values + static_cast<std::size_t>(parent_[static_cast<std::size_t>(j)]) * n;
-    const double* __restrict factor = workspace + static_cast<std::size_t>(factor_[static_cast<std::size_t>(j)]) * n;
+    const double* __restrict parent =
+        values + static_cast<std::size_t>(parent_[static_cast<std::size_t>(j)]) * n;
+    const double* __restrict factor =
+        workspace + static_cast<std::size_t>(factor_[static_cast<std::size_t>(j)]) * n;
     double* __restrict out = values + static_cast<std::size_t>(j) * n;
     for (std::size_t i = 0; i < n; ++i) out[i] = parent[i] * factor[i];
   }

@@ -49,8 +49,8 @@ Eigen::MatrixXd change_of_basis(Basis from, Basis to, double gamma, double delta
     }
   }
   const Eigen::MatrixXd to_powers = power_coefficients(to, degree);
-  const Eigen::MatrixXd powers_to = to_powers.triangularView<Eigen::Lower>().solve(
-      Eigen::MatrixXd::Identity(n1, n1));
+  const Eigen::MatrixXd powers_to =
+      to_powers.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(n1, n1));
   return power_coefficients(from, degree) * shift * powers_to;
 }
 
@@ -83,8 +83,10 @@ RationalFunction::RationalFunction(Basis basis, int dim_in, int channels, int nu
   if (dim_in < 1) throw DataError("a rational function needs at least one input coordinate");
   if (channels < 1) throw DataError("a rational function needs at least one channel");
   if (np_ < 1 || nq_ < 1)
-    throw DataError("a rational function needs at least one numerator and one denominator "
-                    "term, not " + std::to_string(np_) + " and " + std::to_string(nq_));
+    throw DataError(
+        "a rational function needs at least one numerator and one denominator "
+        "term, not " +
+        std::to_string(np_) + " and " + std::to_string(nq_));
   check_box(dim_in, min_, max_);
   center_.resize(min_.size());
   inverse_half_width_.resize(min_.size());
@@ -161,7 +163,7 @@ RationalFunction RationalFunction::rebased(Basis basis, std::vector<double> inpu
         double w = from[j];
         for (int k = 0; k < dim_in_; ++k)
           w *= change[static_cast<std::size_t>(k)](alpha[static_cast<std::size_t>(k)],
-                                                    beta[static_cast<std::size_t>(k)]);
+                                                   beta[static_cast<std::size_t>(k)]);
         to[static_cast<std::size_t>(position.at(beta))] += w;
         int k = dim_in_ - 1;
         while (k >= 0 && beta[static_cast<std::size_t>(k)] == alpha[static_cast<std::size_t>(k)])

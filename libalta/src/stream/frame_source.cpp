@@ -37,7 +37,8 @@ class MappedSource : public FrameSource {
     const std::size_t avail = size_ - offset_;
     auto words = message_words(base_ + offset_, avail, name_);
     if (!words || *words * kWord > avail)
-      throw DataError("truncated stream: " + name_ + " ends inside a frame; did an upstream command fail?");
+      throw DataError("truncated stream: " + name_ +
+                      " ends inside a frame; did an upstream command fail?");
     auto msg = kj::ArrayPtr<const capnp::word>(
         reinterpret_cast<const capnp::word*>(base_ + offset_), *words);
     offset_ += *words * kWord;

@@ -24,13 +24,12 @@ void Header::set_metadata(const std::string& key, const std::string& value) {
 void Header::validate() const {
   const std::string pname(param::name(parametrization));
   if (dim_in < 1 || dim_in > kMaxDimIn)
-    throw DataError("input dimension " + std::to_string(dim_in) +
-                    " is out of range 1.." + std::to_string(kMaxDimIn));
+    throw DataError("input dimension " + std::to_string(dim_in) + " is out of range 1.." +
+                    std::to_string(kMaxDimIn));
   if (dim_out < 1 || dim_out > kMaxDimOut)
-    throw DataError("output dimension " + std::to_string(dim_out) +
-                    " is out of range 1.." + std::to_string(kMaxDimOut));
-  if (param::is_directional(parametrization) &&
-      param::dimension(parametrization) != dim_in)
+    throw DataError("output dimension " + std::to_string(dim_out) + " is out of range 1.." +
+                    std::to_string(kMaxDimOut));
+  if (param::is_directional(parametrization) && param::dimension(parametrization) != dim_in)
     throw DataError("parametrization " + in_quotes(pname) + " has " +
                     std::to_string(param::dimension(parametrization)) +
                     " coordinates, but the data has " + std::to_string(dim_in));

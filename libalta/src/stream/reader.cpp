@@ -62,8 +62,8 @@ bool StreamReader::Impl::next_frame() {
       if (first_frame_) {
         // A stream opens with a dataset header, or with a model (a model
         // file is a stream of one model frame).
-        const bool header_ok = kind_ == alta::wire::Frame::HEADER &&
-                               frame.getHeader().getMagic() == alta::wire::MAGIC;
+        const bool header_ok =
+            kind_ == alta::wire::Frame::HEADER && frame.getHeader().getMagic() == alta::wire::MAGIC;
         if (!header_ok && kind_ != alta::wire::Frame::MODEL)
           throw DataError(name_ + " is not an alta stream: " +
                           (kind_ == alta::wire::Frame::HEADER
@@ -84,9 +84,10 @@ bool StreamReader::Impl::next_frame() {
           }
           continue;
         default:
-          if (warning_) warning_("skipping a frame of a kind this alta does not know (" +
-                                 std::to_string(static_cast<int>(kind_)) +
-                                 "): the stream comes from a newer alta");
+          if (warning_)
+            warning_("skipping a frame of a kind this alta does not know (" +
+                     std::to_string(static_cast<int>(kind_)) +
+                     "): the stream comes from a newer alta");
           continue;
       }
     } catch (const kj::Exception& e) {
@@ -107,9 +108,9 @@ bool StreamReader::Impl::next_dataset(Header& header) {
   try {
     auto frame = message_->getRoot<alta::wire::Frame>();
     if (kind_ != alta::wire::Frame::HEADER)
-      throw DataError(name_ + " is corrupt: expected a dataset header, found a " +
-                      (kind_ == alta::wire::Frame::CHUNK ? std::string("chunk")
-                                                         : std::string("dataset end")));
+      throw DataError(
+          name_ + " is corrupt: expected a dataset header, found a " +
+          (kind_ == alta::wire::Frame::CHUNK ? std::string("chunk") : std::string("dataset end")));
     if (frame.getHeader().getMagic() != alta::wire::MAGIC)
       throw DataError(name_ + " is corrupt: a dataset header has the wrong magic number");
     current_ = wire_io::from_wire(frame.getHeader());
@@ -171,8 +172,8 @@ bool StreamReader::Impl::next_chunk(SampleView& view) {
     auto lo = chunk.getLower();
     auto up = chunk.getUpper();
     const bool bounds = current_.has_bounds();
-    if (in.size() != n * din || val.size() != n * dout ||
-        lo.size() != (bounds ? n * dout : 0) || up.size() != (bounds ? n * dout : 0))
+    if (in.size() != n * din || val.size() != n * dout || lo.size() != (bounds ? n * dout : 0) ||
+        up.size() != (bounds ? n * dout : 0))
       throw DataError("corrupt chunk" + where + ": its arrays do not hold " + std::to_string(n) +
                       " samples of " + std::to_string(din) + " -> " + std::to_string(dout) +
                       (bounds ? " with bounds" : ""));

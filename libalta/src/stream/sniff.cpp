@@ -47,7 +47,8 @@ ContentGuess guess_content(std::string_view b) {
       head.find("#FUNC ") != std::string_view::npos)
     return ContentGuess::kAltaFunction;
   if (head.find("#FORMAT binary") != std::string_view::npos) return ContentGuess::kAltaBinary;
-  if (head.find("#DIM") != std::string_view::npos || starts_with(b, "#ALTA")) return ContentGuess::kAltaText;
+  if (head.find("#DIM") != std::string_view::npos || starts_with(b, "#ALTA"))
+    return ContentGuess::kAltaText;
   if (head.find("\nVARS") != std::string_view::npos || starts_with(b, "NAME") ||
       head.find("\nREFLECTANCE") != std::string_view::npos)
     return ContentGuess::kAstm;
@@ -61,19 +62,30 @@ ContentGuess guess_content(std::string_view b) {
 
 std::string describe_guess(ContentGuess g) {
   switch (g) {
-    case ContentGuess::kEmpty: return "it is empty; did an upstream command fail?";
-    case ContentGuess::kAltaStream: return "";
-    case ContentGuess::kAltaText: return "it looks like ALTA text data, try alta-read-text";
-    case ContentGuess::kAltaBinary: return "it looks like ALTA binary data, try alta-read-text";
+    case ContentGuess::kEmpty:
+      return "it is empty; did an upstream command fail?";
+    case ContentGuess::kAltaStream:
+      return "";
+    case ContentGuess::kAltaText:
+      return "it looks like ALTA text data, try alta-read-text";
+    case ContentGuess::kAltaBinary:
+      return "it looks like ALTA binary data, try alta-read-text";
     case ContentGuess::kAltaFunction:
       return "it looks like an ALTA function file (a fitted model), not data";
-    case ContentGuess::kMerlBinary: return "it looks like a MERL binary file, try alta-read-merl";
-    case ContentGuess::kAstm: return "it looks like an ASTM E1392 text file";
-    case ContentGuess::kOpenExr: return "it looks like an OpenEXR image";
-    case ContentGuess::kRglTensor: return "it looks like an RGL tensor (.bsdf) file";
-    case ContentGuess::kJson: return "it looks like JSON";
-    case ContentGuess::kOtherText: return "it looks like text";
-    case ContentGuess::kUnknown: return "its first bytes are not an alta stream header";
+    case ContentGuess::kMerlBinary:
+      return "it looks like a MERL binary file, try alta-read-merl";
+    case ContentGuess::kAstm:
+      return "it looks like an ASTM E1392 text file";
+    case ContentGuess::kOpenExr:
+      return "it looks like an OpenEXR image";
+    case ContentGuess::kRglTensor:
+      return "it looks like an RGL tensor (.bsdf) file";
+    case ContentGuess::kJson:
+      return "it looks like JSON";
+    case ContentGuess::kOtherText:
+      return "it looks like text";
+    case ContentGuess::kUnknown:
+      return "its first bytes are not an alta stream header";
   }
   return "";
 }

@@ -7,11 +7,16 @@ namespace alta::stream::wire_io {
 alta::wire::OutputKind to_wire(param::OutputKind k) {
   using W = alta::wire::OutputKind;
   switch (k) {
-    case param::OutputKind::kUnspecified: return W::UNSPECIFIED;
-    case param::OutputKind::kLuminance: return W::LUMINANCE;
-    case param::OutputKind::kRgb: return W::RGB;
-    case param::OutputKind::kXyz: return W::XYZ;
-    case param::OutputKind::kSpectral: return W::SPECTRAL;
+    case param::OutputKind::kUnspecified:
+      return W::UNSPECIFIED;
+    case param::OutputKind::kLuminance:
+      return W::LUMINANCE;
+    case param::OutputKind::kRgb:
+      return W::RGB;
+    case param::OutputKind::kXyz:
+      return W::XYZ;
+    case param::OutputKind::kSpectral:
+      return W::SPECTRAL;
   }
   return W::UNSPECIFIED;
 }
@@ -19,11 +24,16 @@ alta::wire::OutputKind to_wire(param::OutputKind k) {
 param::OutputKind from_wire(alta::wire::OutputKind k) {
   using W = alta::wire::OutputKind;
   switch (k) {
-    case W::UNSPECIFIED: return param::OutputKind::kUnspecified;
-    case W::LUMINANCE: return param::OutputKind::kLuminance;
-    case W::RGB: return param::OutputKind::kRgb;
-    case W::XYZ: return param::OutputKind::kXyz;
-    case W::SPECTRAL: return param::OutputKind::kSpectral;
+    case W::UNSPECIFIED:
+      return param::OutputKind::kUnspecified;
+    case W::LUMINANCE:
+      return param::OutputKind::kLuminance;
+    case W::RGB:
+      return param::OutputKind::kRgb;
+    case W::XYZ:
+      return param::OutputKind::kXyz;
+    case W::SPECTRAL:
+      return param::OutputKind::kSpectral;
   }
   throw DataError("unknown output kind " + std::to_string(static_cast<int>(k)) +
                   " in stream header: the stream comes from a newer alta");
@@ -32,10 +42,14 @@ param::OutputKind from_wire(alta::wire::OutputKind k) {
 alta::wire::Units to_wire(param::Units u) {
   using W = alta::wire::Units;
   switch (u) {
-    case param::Units::kUnspecified: return W::UNSPECIFIED;
-    case param::Units::kPerSteradian: return W::PER_STERADIAN;
-    case param::Units::kPerSteradianCosine: return W::PER_STERADIAN_COSINE;
-    case param::Units::kEnergy: return W::ENERGY;
+    case param::Units::kUnspecified:
+      return W::UNSPECIFIED;
+    case param::Units::kPerSteradian:
+      return W::PER_STERADIAN;
+    case param::Units::kPerSteradianCosine:
+      return W::PER_STERADIAN_COSINE;
+    case param::Units::kEnergy:
+      return W::ENERGY;
   }
   return W::UNSPECIFIED;
 }
@@ -43,10 +57,14 @@ alta::wire::Units to_wire(param::Units u) {
 param::Units from_wire(alta::wire::Units u) {
   using W = alta::wire::Units;
   switch (u) {
-    case W::UNSPECIFIED: return param::Units::kUnspecified;
-    case W::PER_STERADIAN: return param::Units::kPerSteradian;
-    case W::PER_STERADIAN_COSINE: return param::Units::kPerSteradianCosine;
-    case W::ENERGY: return param::Units::kEnergy;
+    case W::UNSPECIFIED:
+      return param::Units::kUnspecified;
+    case W::PER_STERADIAN:
+      return param::Units::kPerSteradian;
+    case W::PER_STERADIAN_COSINE:
+      return param::Units::kPerSteradianCosine;
+    case W::ENERGY:
+      return param::Units::kEnergy;
   }
   throw DataError("unknown units " + std::to_string(static_cast<int>(u)) +
                   " in stream header: the stream comes from a newer alta");
@@ -55,9 +73,12 @@ param::Units from_wire(alta::wire::Units u) {
 alta::wire::Confidence to_wire(Confidence c) {
   using W = alta::wire::Confidence;
   switch (c) {
-    case Confidence::kNone: return W::NONE;
-    case Confidence::kSymmetric: return W::SYMMETRIC;
-    case Confidence::kAsymmetric: return W::ASYMMETRIC;
+    case Confidence::kNone:
+      return W::NONE;
+    case Confidence::kSymmetric:
+      return W::SYMMETRIC;
+    case Confidence::kAsymmetric:
+      return W::ASYMMETRIC;
   }
   return W::NONE;
 }
@@ -65,9 +86,12 @@ alta::wire::Confidence to_wire(Confidence c) {
 Confidence from_wire(alta::wire::Confidence c) {
   using W = alta::wire::Confidence;
   switch (c) {
-    case W::NONE: return Confidence::kNone;
-    case W::SYMMETRIC: return Confidence::kSymmetric;
-    case W::ASYMMETRIC: return Confidence::kAsymmetric;
+    case W::NONE:
+      return Confidence::kNone;
+    case W::SYMMETRIC:
+      return Confidence::kSymmetric;
+    case W::ASYMMETRIC:
+      return Confidence::kAsymmetric;
   }
   throw DataError("unknown confidence kind " + std::to_string(static_cast<int>(c)) +
                   " in stream header: the stream comes from a newer alta");

@@ -73,7 +73,7 @@ class MerlWriter : public stream::SampleSink {
   int fd_;
   std::string name_;
   stream::Header header_;
-  std::vector<double> grid_;        // 3 planes
+  std::vector<double> grid_;  // 3 planes
   std::vector<std::uint8_t> filled_;
   std::vector<double> scratch_, coords_;
   MerlWriteSummary summary_;

@@ -74,9 +74,7 @@ std::optional<Parametrization> parse_parametrization(std::string_view name);
 int dimension(Parametrization p);
 
 // Whether coordinates in p can be converted to directions.
-inline bool is_directional(Parametrization p) {
-  return p != Parametrization::kUnknownInput;
-}
+inline bool is_directional(Parametrization p) { return p != Parametrization::kUnknownInput; }
 
 // Number of doubles per sample in CARTESIAN: wo (V) then wi (L), as in ALTA.
 inline constexpr int kCartesianDim = 6;
@@ -88,14 +86,12 @@ inline constexpr int kCartesianDim = 6;
 // the same; only coordinates that describe no pair of unit vectors at all
 // are brought to the nearest one. The arrays must not overlap.
 // Throws alta::DataError unless is_directional(p).
-void to_cartesian(Parametrization p, const double* coords, std::size_t n,
-                  double* directions);
+void to_cartesian(Parametrization p, const double* coords, std::size_t n, double* directions);
 
 // Converts n direction pairs (wo.xyz, wi.xyz) to coordinates in p.
 // Directions need not be unit vectors: each is normalized first (CARTESIAN
 // itself is copied unchanged). The arrays must not overlap.
 // Throws alta::DataError unless is_directional(p).
-void from_cartesian(Parametrization p, const double* directions, std::size_t n,
-                    double* coords);
+void from_cartesian(Parametrization p, const double* directions, std::size_t n, double* coords);
 
 }  // namespace alta::param

@@ -90,8 +90,12 @@ class BasisFunctions {
   // How evaluate() builds term j >= 1: term parent(j) times the 1-D
   // function of degree factor_degree(j) of coordinate factor_coordinate(j).
   int parent(int j) const { return parent_[static_cast<std::size_t>(j)]; }
-  int factor_coordinate(int j) const { return factor_[static_cast<std::size_t>(j)] / (max_degree_ + 1); }
-  int factor_degree(int j) const { return factor_[static_cast<std::size_t>(j)] % (max_degree_ + 1); }
+  int factor_coordinate(int j) const {
+    return factor_[static_cast<std::size_t>(j)] / (max_degree_ + 1);
+  }
+  int factor_degree(int j) const {
+    return factor_[static_cast<std::size_t>(j)] % (max_degree_ + 1);
+  }
 
   // Doubles of workspace evaluate() needs: the 1-D tables.
   std::size_t workspace_size() const { return static_cast<std::size_t>(dim_) * (max_degree_ + 1); }
@@ -100,7 +104,8 @@ class BasisFunctions {
   // in [-1, 1] (outside, the polynomials are simply extrapolated).
   void evaluate(const double* t, double* values, double* workspace) const {
     for (int k = 0; k < dim_; ++k)
-      evaluate_1d(basis_, t[k], max_degree_, workspace + static_cast<std::size_t>(k) * (max_degree_ + 1));
+      evaluate_1d(basis_, t[k], max_degree_,
+                  workspace + static_cast<std::size_t>(k) * (max_degree_ + 1));
     values[0] = 1;
     const int* parent = parent_.data();
     const int* factor = factor_.data();

@@ -42,7 +42,9 @@ class RationalFunction {
   const std::vector<double>& input_max() const { return max_; }
 
   // Coefficients a_c (numerator_terms()) and b_c (denominator_terms()).
-  std::span<double> numerator(int channel) { return {a_.data() + offset(channel, np_), span_size(np_)}; }
+  std::span<double> numerator(int channel) {
+    return {a_.data() + offset(channel, np_), span_size(np_)};
+  }
   std::span<double> denominator(int channel) {
     return {b_.data() + offset(channel, nq_), span_size(nq_)};
   }

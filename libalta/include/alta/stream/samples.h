@@ -57,8 +57,8 @@ class SampleBlock {
     }
   }
   // Appends one sample; lower and upper are ignored without bounds.
-  void push_back(const double* in, const double* val,
-                 const double* lo = nullptr, const double* up = nullptr) {
+  void push_back(const double* in, const double* val, const double* lo = nullptr,
+                 const double* up = nullptr) {
     inputs_.insert(inputs_.end(), in, in + dim_in_);
     values_.insert(values_.end(), val, val + dim_out_);
     if (bounds_) {
@@ -91,9 +91,7 @@ class SampleBlock {
   const std::vector<double>& lower() const { return lower_; }
   const std::vector<double>& upper() const { return upper_; }
 
-  SampleView view() const {
-    return {size(), dim_in_, dim_out_, inputs_, values_, lower_, upper_};
-  }
+  SampleView view() const { return {size(), dim_in_, dim_out_, inputs_, values_, lower_, upper_}; }
 
  private:
   int dim_in_ = 0;

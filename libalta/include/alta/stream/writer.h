@@ -36,8 +36,7 @@ class StreamWriter : public SampleSink {
   // Appends samples of the current dataset; their dimensions and bounds
   // must match its header.
   void append(const SampleView& samples) override;
-  void append_sample(const double* in, const double* values,
-                     const double* lower = nullptr,
+  void append_sample(const double* in, const double* values, const double* lower = nullptr,
                      const double* upper = nullptr);
 
   // Writes the pending chunk and the End frame.

@@ -1,6 +1,7 @@
 // Instances of the components of ashikhmin_shirley.h, compiled apart from the others:
 // each family's templates instantiate five Jet types, which is heavy.
 #include "model/components/ashikhmin_shirley.h"
+
 #include "model/components/registered.h"
 
 namespace alta::model::registered {

@@ -1,6 +1,7 @@
 // Instances of the components of beckmann.h, compiled apart from the others:
 // each family's templates instantiate five Jet types, which is heavy.
 #include "model/components/beckmann.h"
+
 #include "model/components/registered.h"
 
 namespace alta::model::registered {

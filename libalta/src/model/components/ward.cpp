@@ -1,6 +1,7 @@
 // Instances of the components of ward.h, compiled apart from the others:
 // each family's templates instantiate five Jet types, which is heavy.
 #include "model/components/ward.h"
+
 #include "model/components/registered.h"
 
 namespace alta::model::registered {
