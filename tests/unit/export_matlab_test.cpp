@@ -23,7 +23,7 @@
 
 #include "alta/error.h"
 #include "alta/io/number_format.h"
-#include "alta/export/export.h"
+#include "alta/export/matlab.h"
 #include "alta/model/model.h"
 #include "rational_models.h"
 
@@ -290,9 +290,9 @@ std::vector<std::vector<double>> run_in_octave(const std::string& octave,
   write_binary(dir / "dirs.bin", dirs);
   std::string names;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    alta::model::MatlabOptions options;
+    alta::exporter::MatlabOptions options;
     options.name = "alta_m" + std::to_string(i);
-    std::ofstream(dir / (options.name + ".m")) << alta::model::export_matlab(cases[i].model, options);
+    std::ofstream(dir / (options.name + ".m")) << alta::exporter::export_matlab(cases[i].model, options);
     names += "'" + options.name + "', ";
   }
   // The driver refuses results that are complex, of another class or shape:
@@ -406,11 +406,11 @@ TEST(ExportMatlab, EveryComponentIsTranslated) {
   const auto all = alta::model::all_components();
   EXPECT_GE(all.size(), 27u);
   for (const auto* c : all) {
-    EXPECT_TRUE(alta::model::has_matlab_translation(c->info().name)) << c->info().name;
-    EXPECT_NO_THROW((void)alta::model::export_matlab(Model::parse(model_expression_for(c), 3)))
+    EXPECT_TRUE(alta::exporter::has_matlab_translation(c->info().name)) << c->info().name;
+    EXPECT_NO_THROW((void)alta::exporter::export_matlab(Model::parse(model_expression_for(c), 3)))
         << c->info().name;
   }
-  EXPECT_FALSE(alta::model::has_matlab_translation("no-such-component"));
+  EXPECT_FALSE(alta::exporter::has_matlab_translation("no-such-component"));
 }
 
 // The lines of a text.
@@ -430,7 +430,7 @@ TEST(ExportMatlab, FunctionFileNamesItselfAndEveryParameterValue) {
   m.parameter("alpha").values = {0.27};
   m.parameter("alpha").fixed = true;
   m.relayout();
-  const std::string text = alta::model::export_matlab(m);
+  const std::string text = alta::exporter::export_matlab(m);
   const auto lines = lines_of(text);
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines[0], "function rho = alta_brdf(V, L)");
@@ -462,9 +462,9 @@ TEST(ExportMatlab, FunctionFileNamesItselfAndEveryParameterValue) {
     }
   }
 
-  alta::model::MatlabOptions options;
+  alta::exporter::MatlabOptions options;
   options.name = "gold_paint";
-  const std::string named = alta::model::export_matlab(m, options);
+  const std::string named = alta::exporter::export_matlab(m, options);
   EXPECT_EQ(lines_of(named)[0], "function rho = gold_paint(V, L)");
   EXPECT_NE(named.find("error('gold_paint: V and L must be N-by-3"), std::string::npos);
 }
@@ -476,18 +476,18 @@ TEST(ExportMatlab, FunctionNameMustBeAnIdentifier) {
       "end",       "function",  "alta_geometry", "alta_rows",   "alta_lambert",
       "alta_cavity", "alta_v_cavity", "lambert_kd", std::string(64, 'a')};
   for (const std::string& bad : bad_names) {
-    alta::model::MatlabOptions options;
+    alta::exporter::MatlabOptions options;
     options.name = bad;
-    EXPECT_THROW((void)alta::model::export_matlab(m, options), alta::UsageError) << bad;
+    EXPECT_THROW((void)alta::exporter::export_matlab(m, options), alta::UsageError) << bad;
   }
   const std::vector<std::string> good_names = {"brdf", "B", "gold_2", std::string(63, 'a')};
   for (const std::string& good : good_names) {
-    alta::model::MatlabOptions options;
+    alta::exporter::MatlabOptions options;
     options.name = good;
     EXPECT_NO_THROW(options.validate()) << good;
-    EXPECT_NO_THROW((void)alta::model::export_matlab(m, options)) << good;
+    EXPECT_NO_THROW((void)alta::exporter::export_matlab(m, options)) << good;
   }
-  alta::model::MatlabOptions options;
+  alta::exporter::MatlabOptions options;
   options.name = "my-brdf";
   try {
     options.validate();
@@ -504,7 +504,7 @@ TEST(ExportMatlab, NonFiniteValueIsOneDataError) {
   m.parameter("blinn.n").values = {INFINITY};
   m.relayout();
   try {
-    (void)alta::model::export_matlab(m);
+    (void)alta::exporter::export_matlab(m);
     ADD_FAILURE() << "exported";
   } catch (const alta::DataError& e) {
     EXPECT_EQ(std::string(e.what()), "parameter 'blinn.n' is not finite: it cannot be exported");
@@ -526,9 +526,9 @@ TEST(ExportMatlab, RationalModelOfUnknownCoordinatesTakesThem) {
   const Model m = alta_test::rational_model(alta::param::Parametrization::kUnknownInput,
                                             alta::rational::Basis::kLegendre, 2, 1, 9);
   ScratchDir dir;
-  alta::model::MatlabOptions options;
+  alta::exporter::MatlabOptions options;
   options.name = "kirby_like";
-  const std::string text = alta::model::export_matlab(m, options);
+  const std::string text = alta::exporter::export_matlab(m, options);
   EXPECT_EQ(text.rfind("function rho = kirby_like(U)\n", 0), 0u) << text.substr(0, 80);
   std::ofstream(dir / "kirby_like.m") << text;
   const std::vector<double> u{-0.5, 0.0, 0.7, 1.3, 2.0};

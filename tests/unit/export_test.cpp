@@ -2,7 +2,8 @@
 // exported C++ header (with g++) and the GLSL (with glslangValidator, and as
 // C++ through a small vec3 shim), run them at random pairs of directions and
 // compare with Model::evaluate.
-#include "alta/export/export.h"
+#include "alta/export/cpp.h"
+#include "alta/export/glsl.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -167,7 +168,7 @@ std::vector<std::vector<double>> run_cpp_exports(const std::vector<Model>& model
   std::string main = "#include <cstdio>\n";
   for (std::size_t i = 0; i < models.size(); ++i) {
     const std::string h = "model" + std::to_string(i) + ".h";
-    write_file(dir.file(h), alta::model::export_cpp(models[i]));
+    write_file(dir.file(h), alta::exporter::export_cpp(models[i]));
     main += "#define alta_export alta_export_" + std::to_string(i) + "\n#include \"" + h +
             "\"\n#undef alta_export\n";
   }
@@ -194,7 +195,7 @@ std::vector<std::vector<double>> run_cpp_exports(const std::vector<Model>& model
 }
 
 TEST(ExportCpp, HeaderIsSelfContainedAndNamesEveryParameter) {
-  const std::string h = alta::model::export_cpp(rgb_lambert_beckmann());
+  const std::string h = alta::exporter::export_cpp(rgb_lambert_beckmann());
   EXPECT_NE(h.find("namespace alta_export"), std::string::npos);
   EXPECT_NE(h.find("std::array<double, 3> brdf(const double V[3], const double L[3])"),
             std::string::npos);
@@ -466,12 +467,12 @@ struct GlslProgram {
 // within its range, and no '#' line).
 GlslProgram checked_glsl(const Model& m, bool explorer) {
   if (!explorer) {
-    const std::string shader = alta::model::export_glsl(m);
+    const std::string shader = alta::exporter::export_glsl(m);
     expect_float_literals_only(shader);
     expect_valid_glsl("", shader, m.expression());
     return {shader, ""};
   }
-  const ExplorerFile f = parse_explorer(alta::model::export_glsl(m, {true}));
+  const ExplorerFile f = parse_explorer(alta::exporter::export_glsl(m, {true}));
   EXPECT_EQ(f.parameters.size(), static_cast<std::size_t>(m.free_count())) << m.expression();
   std::string decl, values;
   for (const auto& p : f.parameters) {
@@ -602,8 +603,8 @@ std::vector<Model> every_component_and_branch_models() {
 
 TEST(ExportGlsl, EveryRegisteredComponentHasATranslation) {
   for (const auto* c : alta::model::all_components())
-    EXPECT_TRUE(alta::model::has_glsl_translation(c->info().name)) << c->info().name;
-  EXPECT_FALSE(alta::model::has_glsl_translation("no-such-component"));
+    EXPECT_TRUE(alta::exporter::has_glsl_translation(c->info().name)) << c->info().name;
+  EXPECT_FALSE(alta::exporter::has_glsl_translation("no-such-component"));
 }
 
 TEST(ExportGlsl, ValidatesAndAgreesWithModel) {
@@ -712,7 +713,7 @@ TEST(ExportGlsl, ComponentOutsideTheRegistryIsOneDataError) {
   term.factors = {inst};
   const Model m = Model::from_terms({term}, 3);
   try {
-    (void)alta::model::export_glsl(m);
+    (void)alta::exporter::export_glsl(m);
     ADD_FAILURE() << "exported";
   } catch (const alta::DataError& err) {
     EXPECT_EQ(std::string(err.what()), "component 'unregistered-lobe' has no GLSL translation");
@@ -742,7 +743,7 @@ TEST(ExportCpp, RationalModelOfUnknownCoordinatesEvaluatesThem) {
   const Model m = alta_test::rational_model(alta::param::Parametrization::kUnknownInput,
                                             alta::rational::Basis::kChebyshev, 2, 2, 5);
   TempDir dir;
-  write_file(dir.file("m.h"), alta::model::export_cpp(m));
+  write_file(dir.file("m.h"), alta::exporter::export_cpp(m));
   const std::vector<std::array<double, 2>> points{{0.1, 0.2}, {-0.4, 1.9}, {2.5, -1.0}};
   std::string main = "#include <cstdio>\n#include \"m.h\"\nint main() {\n";
   for (const auto& u : points)
@@ -757,7 +758,7 @@ TEST(ExportCpp, RationalModelOfUnknownCoordinatesEvaluatesThem) {
       << log;
   const auto got = numbers_of(read_file(dir.file("v.txt")));
   ASSERT_EQ(got.size(), 6u);
-  EXPECT_EQ(alta::model::export_cpp(m).find("brdf("), std::string::npos)
+  EXPECT_EQ(alta::exporter::export_cpp(m).find("brdf("), std::string::npos)
       << "no directions to take for UNKNOWN_INPUT";
   for (std::size_t i = 0; i < points.size(); ++i) {
     double want[2];
@@ -779,7 +780,7 @@ TEST(ExportGlsl, RationalModelOfUnknownCoordinatesIsOneDataError) {
   const Model m = alta_test::rational_model(alta::param::Parametrization::kUnknownInput,
                                             alta::rational::Basis::kMonomial, 1, 1, 3);
   try {
-    alta::model::export_glsl(m);
+    alta::exporter::export_glsl(m);
     ADD_FAILURE() << "no error";
   } catch (const alta::DataError& e) {
     EXPECT_NE(std::string(e.what()).find("1 UNKNOWN_INPUT coordinates, which a shader cannot "

@@ -1,7 +1,7 @@
 // alta-export-cpp: a model as a self-contained C++ header.
 #include "alta/cli/tool.h"
+#include "alta/export/cpp.h"
 #include "alta/io/fd_writer.h"
-#include "alta/export/export.h"
 #include "alta/model/model_file.h"
 
 int main(int argc, char** argv) {
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   return tool.run(argc, argv, [&] {
     const auto model = alta::model::read_model(model_path);
     alta::io::FdWriter out(tool.output_fd());
-    out.write(alta::model::export_cpp(model));
+    out.write(alta::exporter::export_cpp(model));
     out.flush();
   });
 }

@@ -1,7 +1,7 @@
 // alta-export-glsl: a model as a GLSL function, or a BRDF Explorer file.
 #include "alta/cli/tool.h"
+#include "alta/export/glsl.h"
 #include "alta/io/fd_writer.h"
-#include "alta/export/export.h"
 #include "alta/model/model_file.h"
 
 int main(int argc, char** argv) {
@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
                        "Explorer .brdf file",
                        alta::cli::InputKind::kNone, alta::cli::OutputKind::kText);
   std::string model_path;
-  alta::model::GlslOptions options;
+  alta::exporter::GlslOptions options;
   tool.app()
       .add_option("model", model_path, "Model file (alta-fit's output, or JSON); - for stdin")
       ->required()
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   return tool.run(argc, argv, [&] {
     const auto model = alta::model::read_model(model_path);
     alta::io::FdWriter out(tool.output_fd());
-    out.write(alta::model::export_glsl(model, options));
+    out.write(alta::exporter::export_glsl(model, options));
     out.flush();
   });
 }

@@ -1,7 +1,7 @@
 // alta-export-matlab: a model as a GNU Octave / MATLAB function file.
 #include "alta/cli/tool.h"
+#include "alta/export/matlab.h"
 #include "alta/io/fd_writer.h"
-#include "alta/export/export.h"
 #include "alta/model/model_file.h"
 
 int main(int argc, char** argv) {
@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
                        "vectorized over the rows of V and L",
                        alta::cli::InputKind::kNone, alta::cli::OutputKind::kText);
   std::string model_path;
-  alta::model::MatlabOptions options;
+  alta::exporter::MatlabOptions options;
   tool.app()
       .add_option("model", model_path, "Model file (alta-fit's output, or JSON); - for stdin")
       ->required()
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     options.validate();
     const auto model = alta::model::read_model(model_path);
     alta::io::FdWriter out(tool.output_fd());
-    out.write(alta::model::export_matlab(model, options));
+    out.write(alta::exporter::export_matlab(model, options));
     out.flush();
   });
 }
