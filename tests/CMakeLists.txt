@@ -26,3 +26,10 @@ set_tests_properties(cli cases docs PROPERTIES
 add_test(NAME compat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat/check.sh ${ALTA_BIN_DIR})
 set_tests_properties(compat PROPERTIES
   ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+# The components' GLSL and Octave translations, each file compiled by
+# glslangValidator or run by GNU Octave (tests/export/check-translations.sh).
+foreach(language glsl matlab)
+  add_test(NAME export-translations-${language}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/check-translations.sh ${language}
+                   ${PROJECT_SOURCE_DIR})
+endforeach()
