@@ -23,17 +23,10 @@ std::string float_literal(double v, const std::string& what) {
   return parameter_literal(v, what, Digits::kSeventeen, Point::kPoint);
 }
 
-// The component's translation, checked against its parameters.
+// The component's translation; a DataError when it has none.
 const Function& translation(const model::ComponentInfo& info) {
-  const Function* f = Translations::glsl().component(info.name);
+  const Function* f = Translations::glsl().component(info);
   if (!f) throw DataError("component " + in_quotes(info.name) + " has no GLSL translation");
-  std::string signature = "float " + function_name(info.name) + "(";
-  for (const auto& p : info.parameters) signature += "float " + p.name + ", ";
-  signature += "AltaGeometry g) {";
-  if (f->first_line != signature)
-    throw Error(ExitCode::kInternal, "internal: the GLSL translation of " + in_quotes(info.name) +
-                                         " is " + in_quotes(f->first_line) + ", not " +
-                                         in_quotes(signature));
   return *f;
 }
 

@@ -66,18 +66,11 @@ bool is_keyword(const std::string& s) {
   return k.count(s) > 0;
 }
 
-// The component's translation, checked against its parameters.
+// The component's translation; a DataError when it has none.
 const Function& translation(const model::ComponentInfo& info) {
-  const Function* f = Translations::matlab().component(info.name);
+  const Function* f = Translations::matlab().component(info);
   if (!f)
     throw DataError("component " + in_quotes(info.name) + " has no Octave/MATLAB translation yet");
-  std::string signature = "function r = " + function_name(info.name) + "(";
-  for (const auto& p : info.parameters) signature += p.name + ", ";
-  signature += "g)";
-  if (f->first_line != signature)
-    throw Error(ExitCode::kInternal, "internal: the Octave translation of " + in_quotes(info.name) +
-                                         " is " + in_quotes(f->first_line) + ", not " +
-                                         in_quotes(signature));
   return *f;
 }
 

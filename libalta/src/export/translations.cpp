@@ -73,7 +73,8 @@ std::string file_stem(const std::string& path) {
 
 }  // namespace
 
-Translations::Translations(std::span<const embedded::File> files, Language language) {
+Translations::Translations(std::span<const embedded::File> files, Language language)
+    : language_(language) {
   const std::string comment = language == Language::kGlsl ? "//" : "%";
   bool has_preamble = false;
   for (const auto& file : files) {
@@ -117,6 +118,21 @@ const Translations& Translations::matlab() {
 const Function* Translations::component(const std::string& component_name) const {
   const auto it = components_.find(function_name(component_name));
   return it == components_.end() ? nullptr : &it->second;
+}
+
+const Function* Translations::component(const model::ComponentInfo& info) const {
+  const Function* f = component(info.name);
+  if (!f) return nullptr;
+  const bool glsl = language_ == Language::kGlsl;
+  std::string signature = (glsl ? "float " : "function r = ") + function_name(info.name) + "(";
+  for (const auto& p : info.parameters) signature += (glsl ? "float " : "") + p.name + ", ";
+  signature += glsl ? "AltaGeometry g) {" : "g)";
+  if (f->first_line != signature)
+    throw Error(ExitCode::kInternal, std::string("internal: the ") + (glsl ? "GLSL" : "Octave") +
+                                         " translation of " + in_quotes(info.name) + " is " +
+                                         in_quotes(f->first_line) + ", not " +
+                                         in_quotes(signature));
+  return f;
 }
 
 std::vector<std::string> Translations::helper_calls(const std::string& text) const {

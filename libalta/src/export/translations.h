@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "alta/model/component.h"
 #include "export/embedded.h"
 
 namespace alta::exporter {
@@ -32,6 +33,9 @@ class Translations {
   // The function translating a component, by the component's name; null
   // when it has none.
   const Function* component(const std::string& component_name) const;
+  // The same, after checking that its first line takes the component's
+  // parameters, by their names and in their order, then the geometry.
+  const Function* component(const model::ComponentInfo& info) const;
   // The helpers the functions call, directly or through other helpers, in
   // the order of the helpers file (where each calls only earlier ones).
   std::vector<const Function*> helpers_called_by(const std::vector<const Function*>& fs) const;
@@ -42,6 +46,7 @@ class Translations {
   Translations(std::span<const embedded::File> files, Language language);
   std::vector<std::string> helper_calls(const std::string& text) const;
 
+  Language language_;
   std::string preamble_;
   std::vector<Function> helpers_;
   std::map<std::string, Function> components_;  // by function name
