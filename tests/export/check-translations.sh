@@ -8,8 +8,9 @@
 # builds on, in a minimal program that calls every function it defines
 # with parameters of 0.5: a fragment shader glslangValidator compiles, or
 # an Octave script that runs them on 64 pairs of directions and checks
-# that each returns a real N-by-1 column. Prints one line per file; exits
-# 1 if any fails.
+# that each returns a real N-by-1 column. A component file must also
+# define the same functions, with the same parameters, as its twin in the
+# other language. Prints one line per file; exits 1 if any fails.
 set -u -o pipefail
 if [ $# -ne 2 ] || { [ "$1" != glsl ] && [ "$1" != matlab ]; } || [ ! -d "$2" ]; then
   echo "usage: bash $0 glsl|matlab SRCDIR" >&2
@@ -42,6 +43,24 @@ functions_of() {
       list = substr($0, index($0, "(") + 1)
       print "r", call(name, substr(list, 1, length(list) - 1))
     }' "$1"
+}
+
+# The components' signatures a file defines, in either language:
+# "alta_ggx(ks, alpha, g)" per line.
+signatures_of() {
+  sed -n 's/^float \(alta_[a-z0-9_]*(.*AltaGeometry g)\) {$/\1/p; s/^function r = \(alta_[a-z0-9_]*(.*)\)$/\1/p' "$1" |
+    sed 's/float //g; s/AltaGeometry //'
+}
+
+# Whether a component file and its twin in the other language define the
+# same functions.
+check_twin() {
+  local twin
+  if [ "$LANG_" = glsl ]; then twin=$2/libalta/src/export/matlab/$(basename "$1" .glsl).m
+  else twin=$2/libalta/src/export/glsl/$(basename "$1" .m).glsl; fi
+  [ -f "$twin" ] || { echo "no twin $twin" >"$TMP/out"; return 1; }
+  diff <(signatures_of "$1") <(signatures_of "$twin") >"$TMP/out" 2>&1 ||
+    { echo "differs from $twin (<: this file, >: the twin)" >>"$TMP/out"; return 1; }
 }
 
 check_glsl() {
@@ -84,7 +103,7 @@ check_matlab() {
 
 for file in "$DIR"/*."$( [ "$LANG_" = glsl ] && echo glsl || echo m )"; do
   case $(basename "$file") in geometry.*) continue ;; esac
-  if "check_$LANG_" "$file"; then
+  if "check_$LANG_" "$file" && { case $(basename "$file") in helpers.*) ;; *) check_twin "$file" "$2" ;; esac; }; then
     echo "ok    $file ($(functions_of "$file" | wc -l) functions called)"
     passed=$((passed + 1))
   else
