@@ -30,3 +30,10 @@ set_tests_properties(compat PROPERTIES
 # a wrong include fails to compile.
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.sh
          ${CMAKE_BINARY_DIR} ${CMAKE_CXX_COMPILER})
+# The components' GLSL and Octave translations, each file compiled by
+# glslangValidator or run by GNU Octave (tests/export/check-translations.sh).
+foreach(language glsl matlab)
+  add_test(NAME export-translations-${language}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/check-translations.sh ${language}
+                   ${PROJECT_SOURCE_DIR})
+endforeach()
