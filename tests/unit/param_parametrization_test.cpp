@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
 #include <set>
@@ -606,10 +607,54 @@ TEST(ParamConversion, UnknownInputThrows) {
   EXPECT_THROW(from_cartesian(P::kUnknownInput, d, 1, c), DataError);
 }
 
+// Buffers filled with a byte pattern that no conversion writes (0xA5 in
+// every byte, a tiny negative double): a conversion of zero samples must
+// leave its output exactly as it was, and its input too. One sample, for
+// contrast, writes exactly its own doubles and nothing after them, which
+// shows that the comparison sees a write.
 TEST(ParamConversion, ZeroSamplesTouchNothing) {
+  constexpr unsigned char kSentinel = 0xA5;
+  constexpr std::size_t kRoom = 2 * kCartesianDim;  // more than any dimension
+  using Buffer = std::array<double, kRoom>;
+  const auto sentinel_filled = [] {
+    Buffer b;
+    std::memset(b.data(), kSentinel, sizeof b);
+    return b;
+  };
+  // Whether b holds the sentinel from index from on; how many of its first
+  // n doubles no longer do.
+  const auto untouched = [&](const Buffer& b, std::size_t from) {
+    const Buffer s = sentinel_filled();
+    return std::memcmp(b.data() + from, s.data() + from, (kRoom - from) * sizeof(double)) == 0;
+  };
+  const auto written = [&](const Buffer& b, std::size_t n) {
+    const Buffer s = sentinel_filled();
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) count += std::memcmp(&b[i], &s[i], sizeof(double)) != 0;
+    return count;
+  };
+  const Pair pair = make_pair(spherical(0.4, 0.3), spherical(0.7, 2.1));
   for (P p : directional()) {
-    to_cartesian(p, nullptr, 0, nullptr);
-    from_cartesian(p, nullptr, 0, nullptr);
+    SCOPED_TRACE(std::string(name(p)));
+    const auto dim = static_cast<std::size_t>(dimension(p));
+    ASSERT_LE(dim, kRoom);
+
+    Buffer in = sentinel_filled(), out = sentinel_filled();
+    EXPECT_NO_THROW(to_cartesian(p, in.data(), 0, out.data()));
+    EXPECT_TRUE(untouched(out, 0)) << "to_cartesian of 0 samples wrote its output";
+    EXPECT_TRUE(untouched(in, 0)) << "to_cartesian of 0 samples wrote its input";
+    EXPECT_NO_THROW(from_cartesian(p, in.data(), 0, out.data()));
+    EXPECT_TRUE(untouched(out, 0)) << "from_cartesian of 0 samples wrote its output";
+    EXPECT_TRUE(untouched(in, 0)) << "from_cartesian of 0 samples wrote its input";
+
+    Buffer coords = sentinel_filled(), directions = sentinel_filled();
+    from_cartesian(p, pair.data(), 1, coords.data());
+    EXPECT_EQ(written(coords, dim), dim) << "from_cartesian of 1 sample left a coordinate";
+    EXPECT_TRUE(untouched(coords, dim)) << "from_cartesian of 1 sample wrote past it";
+    to_cartesian(p, coords.data(), 1, directions.data());
+    EXPECT_EQ(written(directions, kCartesianDim), std::size_t{kCartesianDim})
+        << "to_cartesian of 1 sample left a coordinate";
+    EXPECT_TRUE(untouched(directions, kCartesianDim)) << "to_cartesian of 1 sample wrote past it";
   }
 }
 
