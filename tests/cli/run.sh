@@ -5,8 +5,13 @@
 #
 # Every failing run must exit with the documented code (alta(7)) and print
 # exactly one line on stderr, "alta-<tool>: error: ...", that names what went
-# wrong. Prints one line per check and "N passed, N failed"; exits 1 if any
-# check failed. Needs bash, coreutils and python3 (standard library only).
+# wrong; a negative answer (alta-compare over --tolerance, alta-fit
+# --require-convergence) exits 1 with one line "alta-<tool>: ..." and its
+# output. Every tool is covered: bad options (64), inputs that cannot be
+# opened (66), bad or truncated data (65), outputs that cannot be created
+# (73), write errors (74). Prints one line per check and "N passed, N
+# failed"; exits 1 if any check failed. Needs bash, coreutils and python3
+# (standard library only).
 set -u
 
 if [ $# -lt 1 ] || [ ! -d "$1" ]; then
@@ -28,7 +33,10 @@ if py=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) && [ -x "$py
 fi
 export PATH="$BIN:$T/pybin:$PATH" DATA T
 
-TOOLS="alta-read-merl alta-write-merl alta-read-text alta-write-text alta-reparam alta-clip alta-info"
+# Every tool (a check below fails when tools/ holds one this list lacks).
+TOOLS="alta-read-merl alta-write-merl alta-read-text alta-write-text alta-reparam alta-clip alta-info
+alta-fit alta-eval alta-compare alta-dump alta-export-glsl alta-export-cpp alta-export-matlab"
+TOOLS=$(echo $TOOLS)
 for t in $TOOLS; do
   if [ ! -x "$BIN/$t" ]; then
     echo "cli: $BIN/$t is missing; build first (cmake --build build)" >&2
@@ -58,23 +66,63 @@ run() {
 
 show_err() { head -c 2000 "$T/err" | sed 's/^/       | /'; }
 
-# expect_error NAME CODE TOOL FRAGMENT SNIPPET
+# expect_error NAME CODE TOOL FRAGMENT SNIPPET [FRAGMENT...]
 # The snippet must exit with CODE and print exactly one stderr line that
-# starts with "TOOL: error: " and contains FRAGMENT.
+# starts with "TOOL: error: " and contains every FRAGMENT.
 expect_error() {
-  local name=$1 code=$2 tool=$3 frag=$4 snippet=$5
+  local name=$1 code=$2 tool=$3 snippet=$5
+  local frags=("$4" "${@:6}")
   run "$snippet"
-  local lines first problem=""
+  local problem
+  problem=$(one_line_problem "$code" "$tool: error: " "${frags[@]}")
+  if [ -z "$problem" ]; then
+    pass "$name"
+  else
+    fail "$name" "command: $snippet" "$problem; stderr:"
+    show_err
+  fi
+}
+
+# What is wrong with the last run, if anything, for a run that must exit
+# with CODE and print one stderr line starting with PREFIX and containing
+# every FRAGMENT; prints nothing when all is well.
+one_line_problem() {
+  local code=$1 prefix=$2 frag
+  shift 2
+  local lines first
   lines=$(wc -l <"$T/err")
   first=$(head -n 1 "$T/err")
   if [ "$rc" -ne "$code" ]; then
-    problem="exit status $rc, expected $code"
+    echo "exit status $rc, expected $code"
   elif [ "$lines" -ne 1 ] || [ "$(wc -c <"$T/err")" -ne $((${#first} + 1)) ]; then
-    problem="stderr is not exactly one line (it has $lines newline(s))"
-  elif [[ "$first" != "$tool: error: "* ]]; then
-    problem="stderr does not start with '$tool: error: '"
-  elif ! grep -qF -- "$frag" "$T/err"; then
-    problem="stderr does not mention '$frag'"
+    echo "stderr is not exactly one line (it has $lines newline(s))"
+  elif [[ "$first" != "$prefix"* ]]; then
+    echo "stderr does not start with '$prefix'"
+  else
+    for frag in "$@"; do
+      if ! grep -qF -- "$frag" "$T/err"; then
+        echo "stderr does not mention '$frag'"
+        return
+      fi
+    done
+  fi
+}
+
+# expect_negative NAME TOOL SNIPPET OUTPUT FRAGMENT...
+# A negative answer: the snippet exits 1, prints one stderr line that starts
+# with "TOOL: " (not "TOOL: error: ") and contains every FRAGMENT, and its
+# output stands: stdout contains the line OUTPUT (when not empty).
+expect_negative() {
+  local name=$1 tool=$2 snippet=$3 want=$4
+  shift 4
+  run "$snippet"
+  local problem
+  problem=$(one_line_problem 1 "$tool: " "$@")
+  if [ -z "$problem" ] && [[ "$(head -n 1 "$T/err")" == "$tool: error: "* ]]; then
+    problem="a negative answer is no error, but stderr says 'error:'"
+  fi
+  if [ -z "$problem" ] && [ -n "$want" ] && ! grep -qxF -- "$want" "$T/out"; then
+    problem="stdout lacks the line '$want'"
   fi
   if [ -z "$problem" ]; then
     pass "$name"
@@ -248,6 +296,90 @@ printf '#DIM 1 1\n#VS 1\n1 2 0.5\n2 3 0.25\n' >"$T/in/vs1.alta"
 printf '\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff' >"$T/in/garbage.bin"
 : >"$T/in/empty"
 
+# Models: Lambert with kd per RGB channel as JSON (the form people write;
+# see model_file.h), and as alta-fit writes it; each cut short; a model of
+# an unknown component.
+LAMBERT="$T/in/lambert.json"
+cat >"$LAMBERT" <<'JSON'
+{"model": {"channels": 3, "terms": [{"factors": [{"type": "lambert",
+  "parameters": [{"name": "kd", "values": [0.1, 0.2, 0.3]}]}]}]}}
+JSON
+if ! alta-fit -q -m lambert -o "$T/in/lambert.model" "$SMALL" 2>"$T/err"; then
+  echo "cli: cannot make the fixture model with alta-fit:" >&2
+  cat "$T/err" >&2
+  exit 1
+fi
+size=$(wc -c <"$T/in/lambert.model")
+head -c $((size - 8)) "$T/in/lambert.model" >"$T/in/cut.model"
+head -c 40 "$LAMBERT" >"$T/in/cut.json"
+echo '{"model": {"channels": 3, "terms": [{"factors": [{"type": "lambrt"}]}]}}' >"$T/in/lambrt.json"
+export LAMBERT
+
+# Two tiny datasets to compare: values 1, 1 at x = 0, 1 against 1, 3 at the
+# same positions (a - b = 0, -2: l2 = sqrt(4 / 2) = 1.4142135623730951,
+# linf 2), and 1, 1 at x = 0, 2 (the positions differ at sample 2).
+printf '#DIM 1 1\n0 1\n1 1\n' | alta-read-text >"$T/in/ones.bin"
+printf '#DIM 1 1\n0 1\n1 3\n' | alta-read-text >"$T/in/one-three.bin"
+printf '#DIM 1 1\n0 1\n2 1\n' | alta-read-text >"$T/in/moved.bin"
+printf '#DIM 1 1\n0 1\n' | alta-read-text >"$T/in/one.bin"
+
+# A run of each tool that succeeds with the fixtures, for the checks that
+# change one thing about it (an option, where its output goes); stream_cmd
+# and model_cmd give the tools that read a stream or a model their input.
+stream_cmd() {
+  case $1 in
+    alta-write-merl) echo "alta-write-merl -q $2" ;;
+    alta-reparam) echo "alta-reparam --to CARTESIAN $2" ;;
+    alta-fit) echo "alta-fit -m lambert $2" ;;
+    alta-eval) echo "alta-eval \"\$LAMBERT\" $2" ;;
+    alta-compare) echo "alta-compare \"\$SMALL\" $2" ;;
+    *) echo "$1 $2" ;;
+  esac
+}
+model_cmd() {
+  case $1 in
+    alta-eval) echo "alta-eval $2 \"\$SMALL\"" ;;
+    alta-fit) echo "alta-fit --init $2 \"\$SMALL\"" ;;
+    *) echo "$1 $2" ;;
+  esac
+}
+STREAM_TOOLS="alta-write-merl alta-write-text alta-reparam alta-clip alta-info alta-fit alta-eval
+alta-compare alta-dump"
+STREAM_TOOLS=$(echo $STREAM_TOOLS)
+MODEL_TOOLS="alta-eval alta-export-glsl alta-export-cpp alta-export-matlab alta-fit"
+ok_cmd() {
+  case $1 in
+    alta-read-merl) echo 'alta-read-merl "$T/in/merl-zero.binary"' ;;
+    alta-read-text) echo 'alta-read-text "$TXT"' ;;
+    alta-export-*) model_cmd "$1" '"$LAMBERT"' ;;
+    *) [[ " $STREAM_TOOLS " == *" $1 "* ]] && stream_cmd "$1" '"$SMALL"' ;;
+  esac
+}
+
+# --- every tool -------------------------------------------------------------
+
+# TOOLS names every tool of the source tree and every alta-* binary built.
+listed=" $TOOLS "
+unlisted=""
+for d in "$HERE"/../../tools/alta-* "$BIN"/alta-*; do
+  t=$(basename "$d")
+  [[ "$listed" == *" $t "* ]] || unlisted="$unlisted $t"
+done
+if [ -z "$unlisted" ] && [ -d "$HERE/../../tools" ]; then
+  pass "TOOLS lists every tool"
+else
+  fail "TOOLS lists every tool" "not in TOOLS:${unlisted:- (tools/ not found)}"
+fi
+# The runs the checks below vary succeed as they are, so that each check
+# fails for the one thing it changes.
+for t in $TOOLS; do
+  if [ -z "$(ok_cmd "$t")" ]; then
+    fail "a plain run succeeds ($t)" "ok_cmd knows no run of $t"
+    continue
+  fi
+  expect_ok "a plain run succeeds ($t)" "$(ok_cmd "$t") > \"\$T/junk/plain\""
+done
+
 # --- truncated and corrupt streams ----------------------------------------
 
 expect_error "truncated stream (last bytes cut), file" 65 alta-info "truncated" \
@@ -381,13 +513,150 @@ expect_error "--to without a value" 64 alta-reparam "--to" \
 expect_error "reparam of UNKNOWN_INPUT data" 65 alta-reparam "UNKNOWN_INPUT" \
   'alta-read-text "$DATA/Kirby2.dat" | alta-reparam --to CARTESIAN > /dev/null'
 
+# --- streams and models given to the tools that read them ----------------
+
+for t in $STREAM_TOOLS; do
+  expect_error "ALTA text where a stream is expected ($t)" 65 "$t" \
+    "$TXT is not an alta stream" "$(stream_cmd "$t" '"$TXT"') > /dev/null" "alta-read-text"
+  expect_error "truncated stream ($t)" 65 "$t" "truncated stream: $T/in/cut-bytes.bin" \
+    "$(stream_cmd "$t" '"$T/in/cut-bytes.bin"') > /dev/null"
+  expect_error "truncated stream through a pipe ($t)" 65 "$t" "truncated stream: stdin" \
+    "cat \"\$T/in/no-end.bin\" | $(stream_cmd "$t" -) > /dev/null"
+  expect_error "garbage where a stream is expected ($t)" 65 "$t" \
+    "$T/in/garbage.bin is not an alta stream" \
+    "$(stream_cmd "$t" '"$T/in/garbage.bin"') > /dev/null"
+done
+expect_error "ALTA text as the reference stream (alta-compare)" 65 alta-compare \
+  "$TXT is not an alta stream" 'alta-compare "$TXT" "$SMALL"' "alta-read-text"
+expect_error "truncated reference stream (alta-compare)" 65 alta-compare \
+  "truncated stream: $T/in/cut-bytes.bin" 'alta-compare "$T/in/cut-bytes.bin" "$SMALL"'
+
+for t in $MODEL_TOOLS; do
+  expect_error "ALTA text where a model is expected ($t)" 65 "$t" "$TXT is not a model file" \
+    "$(model_cmd "$t" '"$TXT"') > /dev/null" "alta-read-text"
+  expect_error "truncated model file ($t)" 65 "$t" "truncated stream: $T/in/cut.model" \
+    "$(model_cmd "$t" '"$T/in/cut.model"') > /dev/null"
+  expect_error "truncated JSON model ($t)" 65 "$t" "$T/in/cut.json is not a valid JSON model" \
+    "$(model_cmd "$t" '"$T/in/cut.json"') > /dev/null"
+  expect_error "a stream of data where a model is expected ($t)" 65 "$t" \
+    "$SMALL holds no model; alta-fit writes one" "$(model_cmd "$t" '"$SMALL"') > /dev/null"
+  expect_error "unknown component in a JSON model ($t)" 65 "$t" \
+    "$T/in/lambrt.json: unknown model component 'lambrt'" \
+    "$(model_cmd "$t" '"$T/in/lambrt.json"') > /dev/null"
+done
+expect_error "stream of models where data is expected (alta-compare)" 65 alta-compare \
+  "$T/in/lambert.model holds no dataset" 'alta-compare "$SMALL" "$T/in/lambert.model"'
+
+# --- fits, evaluations, comparisons, exports --------------------------------
+
+expect_error "unknown model component (alta-fit)" 64 alta-fit "unknown model component 'beckman'" \
+  'alta-fit -m "lambert + beckman" "$SMALL" > /dev/null' "known: abc,"
+expect_error "fit without a model" 64 alta-fit "--model EXPR is required" \
+  'alta-fit "$SMALL" > /dev/null'
+expect_error "unknown parameter for --fix" 64 alta-fit "unknown parameter 'lambert.ks'" \
+  'alta-fit -m lambert --fix lambert.ks "$SMALL" > /dev/null' "lambert.kd"
+expect_error "unknown fitter" 64 alta-fit "unknown fitter 'nope'" \
+  'alta-fit -m lambert --fitter nope "$SMALL" > /dev/null'
+expect_error "--multistart 0" 64 alta-fit "--multistart must be at least 1" \
+  'alta-fit -m lambert --multistart 0 "$SMALL" > /dev/null'
+expect_error "--max-theta out of range" 64 alta-fit "--max-theta must be in (0, 90] degrees, not 100" \
+  'alta-fit -m lambert --max-theta 100 "$SMALL" > /dev/null'
+expect_error "a rational option to an analytic fit" 64 alta-fit "--np applies to the rational fitters" \
+  'alta-fit -m lambert --np 3 "$SMALL" > /dev/null'
+expect_error "an analytic option to a rational fit" 64 alta-fit "--model applies to the analytic fitters" \
+  'alta-fit --fitter rational-ls -m lambert "$SMALL" > /dev/null' "rational-ls"
+expect_error "--np 0 (rational-ls)" 64 alta-fit "--np must be at least 1" \
+  'alta-fit --fitter rational-ls --np 0 "$SMALL" > /dev/null'
+expect_error "analytic fit of UNKNOWN_INPUT data" 65 alta-fit "UNKNOWN_INPUT" \
+  'alta-read-text "$DATA/Kirby2.dat" | alta-fit -m lambert > /dev/null' "--fitter rational-ls"
+expect_error "fit of a dataset without samples" 65 alta-fit "no sample to fit" \
+  'alta-clip --ymin 100,100,100 "$SMALL" | alta-fit -m lambert > /dev/null'
+expect_error "--init of a rational model" 64 alta-fit "the --init model is a rational function" \
+  'alta-read-text "$DATA/Kirby2.dat" | alta-fit --fitter rational-ls --np 2 --nq 2 > "$T/junk/r.model" &&
+   alta-fit --init "$T/junk/r.model" "$SMALL" > /dev/null'
+# The model of a fit that did not converge is written all the same: the
+# snippet prints how many of its frames name the model's expression.
+expect_negative "a fit that does not converge, --require-convergence" alta-fit \
+  'alta-fit -m "lambert + beckmann" --max-iterations 1 --require-convergence -o "$T/junk/nc.model" "$SMALL" &&
+   exit 9; rc=$?; alta-dump "$T/junk/nc.model" | grep -c "\"expression\":\"lambert + beckmann\""; exit $rc' \
+  "1" "the fit did not converge" "Maximum number of iterations"
+expect_ok "a fit that converges, --require-convergence" \
+  'alta-fit -m lambert --require-convergence "$SMALL" > /dev/null'
+
+expect_error "eval without a model" 64 alta-eval "model is required" 'alta-eval < "$SMALL"'
+expect_error "unknown --grid" 64 alta-eval "unknown --grid 'nope'" \
+  'alta-eval --grid nope "$LAMBERT" > /dev/null' "alta-reparam --list"
+expect_error "--resolution without --grid" 64 alta-eval "--resolution, --min and --max describe a --grid" \
+  'alta-eval --resolution 3 "$LAMBERT" "$SMALL" > /dev/null'
+expect_error "--grid and an input stream" 64 alta-eval "--grid evaluates on a grid: give no input stream" \
+  'alta-eval --grid merl "$LAMBERT" "$SMALL" > /dev/null'
+expect_error "evaluation at UNKNOWN_INPUT positions" 65 alta-eval "UNKNOWN_INPUT" \
+  'alta-read-text "$DATA/Kirby2.dat" | alta-eval "$LAMBERT" > /dev/null'
+
+expect_error "compare with one stream" 64 alta-compare "other is required" 'alta-compare "$SMALL"'
+expect_error "compare with three streams" 64 alta-compare "extra" 'alta-compare "$SMALL" "$SMALL" extra'
+expect_error "unknown --metric" 64 alta-compare "unknown metric 'nope'" \
+  'alta-compare --metric nope "$SMALL" "$SMALL"' "known: l2, linf"
+expect_error "--tolerance not a number" 64 alta-compare "--tolerance" \
+  'alta-compare --tolerance abc "$SMALL" "$SMALL"' "abc"
+expect_error "compare different sample counts" 65 alta-compare \
+  "$T/in/one.bin ends after 1 samples, before $T/in/ones.bin" \
+  'alta-compare "$T/in/ones.bin" "$T/in/one.bin"'
+expect_error "compare different positions" 65 alta-compare \
+  "sample 2 is at 1 in $T/in/ones.bin but at 2 in $T/in/moved.bin (coordinate 0)" \
+  'alta-compare "$T/in/ones.bin" "$T/in/moved.bin"'
+expect_error "compare different parametrizations" 65 alta-compare "different parametrizations" \
+  'alta-compare "$SMALL" "$T/in/gold.bin"' "alta-reparam"
+expect_error "compare different channel counts" 65 alta-compare "has 3 values per sample" \
+  'alta-reparam --to RUSIN_TH_TD_PD "$T/in/tape.bin" | alta-compare "$T/in/gold.bin" -' "stdin has 1"
+expect_error "--metric log of UNKNOWN_INPUT data" 65 alta-compare "the log metric needs directional data" \
+  'alta-compare --metric log "$T/in/ones.bin" "$T/in/one-three.bin"'
+expect_negative "compare over --tolerance (l2)" alta-compare \
+  'alta-compare --tolerance 1 "$T/in/ones.bin" "$T/in/one-three.bin"' \
+  "l2       1.4142135623730951" "l2 1.4142135623730951 exceeds the tolerance 1"
+expect_negative "compare over --tolerance (linf)" alta-compare \
+  'alta-compare --metric linf --tolerance 1.5 "$T/in/ones.bin" "$T/in/one-three.bin"' \
+  "linf     2" "linf 2 exceeds the tolerance 1.5"
+expect_negative "compare over --tolerance, --json and -o FILE" alta-compare \
+  'alta-compare --json --tolerance 0 -o "$T/junk/cmp.json" "$T/in/ones.bin" "$T/in/one-three.bin" ||
+   { rc=$?; cat "$T/junk/cmp.json"; exit $rc; }' \
+  '{"samples": 2, "l2": 1.4142135623730951, "linf": 2, "rms": [1.4142135623730951], "relative": 1.4142135623730951}' \
+  "l2 1.4142135623730951 exceeds the tolerance 0"
+expect_output "compare at --tolerance exactly is within it" "linf     2" \
+  'alta-compare --metric linf --tolerance 2 "$T/in/ones.bin" "$T/in/one-three.bin" | grep "^linf"'
+
+expect_error "dump of two streams" 64 alta-dump "extra" 'alta-dump "$SMALL" extra'
+expect_error "dump of a JSON model" 65 alta-dump "$LAMBERT is not an alta stream: it looks like JSON" \
+  'alta-dump "$LAMBERT"'
+for t in alta-export-glsl alta-export-cpp alta-export-matlab; do
+  expect_error "export without a model ($t)" 64 "$t" "model is required" "$t"
+  expect_error "export of a model and a stream ($t)" 64 "$t" "not expected: $SMALL" \
+    "$t \"\$LAMBERT\" \"\$SMALL\""
+done
+expect_error "--name not an identifier" 64 alta-export-matlab "the function name 'bad name' is not an identifier" \
+  'alta-export-matlab --name "bad name" "$LAMBERT"'
+expect_error "--name not an identifier, whatever the model" 64 alta-export-matlab "'9x'" \
+  'alta-export-matlab --name 9x "$T/no/such/model"'
+
 # --- files that cannot be opened ------------------------------------------
 
-for t in alta-read-text alta-read-merl alta-info alta-write-text alta-write-merl alta-clip alta-reparam; do
-  extra=""
-  [ "$t" = alta-reparam ] && extra="--to CARTESIAN"
-  expect_error "missing input file ($t)" 66 "$t" "$T/no/such/file" \
-    "$t $extra \"\$T/no/such/file\" > /dev/null"
+for t in alta-read-text alta-read-merl; do
+  expect_error "missing input file ($t)" 66 "$t" "cannot open '$T/no/such/file'" \
+    "$t \"\$T/no/such/file\" > /dev/null"
+done
+for t in $STREAM_TOOLS; do
+  expect_error "missing input file ($t)" 66 "$t" "cannot open '$T/no/such/file'" \
+    "$(stream_cmd "$t" '"$T/no/such/file"') > /dev/null"
+  expect_error "directory as a stream input ($t)" 66 "$t" "cannot read '$T/in': it is a directory" \
+    "$(stream_cmd "$t" '"$T/in"') > /dev/null"
+done
+expect_error "missing reference stream (alta-compare)" 66 alta-compare "cannot open '$T/no/such/file'" \
+  'alta-compare "$T/no/such/file" "$SMALL"'
+for t in $MODEL_TOOLS; do
+  expect_error "missing model file ($t)" 66 "$t" "cannot open '$T/no/such/model'" \
+    "$(model_cmd "$t" '"$T/no/such/model"') > /dev/null"
+  expect_error "directory as a model ($t)" 66 "$t" "cannot read '$T/in': it is a directory" \
+    "$(model_cmd "$t" '"$T/in"') > /dev/null"
 done
 expect_error "directory as a stream input" 66 alta-info "directory" \
   'alta-info "$T/in"'
@@ -397,7 +666,8 @@ expect_error "directory as a text input" 66 alta-read-text "directory" \
 # --- command lines --------------------------------------------------------
 
 for t in $TOOLS; do
-  expect_error "unknown option ($t)" 64 "$t" "--frobnicate" "$t --frobnicate < \"\$SMALL\" > /dev/null"
+  expect_error "unknown option ($t)" 64 "$t" "not expected: --frobnicate" \
+    "$(ok_cmd "$t") --frobnicate > /dev/null" "try '$t --help'"
 done
 expect_error "two inputs" 64 alta-info "extra-arg" 'alta-info "$SMALL" extra-arg'
 expect_error "-o without a value" 64 alta-clip "-o" 'alta-clip < "$SMALL" -o'
@@ -444,13 +714,9 @@ expect_output "alta-clip --min -1e-3,-.5,-1 is accepted" "samples:         8100"
 
 # --- outputs --------------------------------------------------------------
 
-for t in alta-read-text alta-read-merl alta-reparam alta-clip; do
-  case $t in
-    alta-read-text) cmd="alta-read-text \"\$TXT\"" ;;
-    alta-read-merl) cmd="alta-read-merl \"\$T/in/merl-zero.binary\"" ;;
-    alta-reparam) cmd="alta-reparam --to CARTESIAN \"\$SMALL\"" ;;
-    alta-clip) cmd="alta-clip \"\$SMALL\"" ;;
-  esac
+# The tools that write a stream (alta-fit a stream of models).
+for t in alta-read-text alta-read-merl alta-reparam alta-clip alta-eval alta-fit; do
+  cmd=$(ok_cmd "$t")
   expect_error "binary stream refused on a terminal ($t)" 73 "$t" "refusing to write" "\$PTY $cmd"
   if [ -s "$T/out" ]; then
     fail "nothing reaches the terminal ($t)" "command: $cmd" \
@@ -470,6 +736,10 @@ expect_error "-o in a missing directory" 73 alta-read-text "$T/no/dir/x.bin" \
   'alta-read-text -o "$T/no/dir/x.bin" "$TXT"'
 expect_error "-o in a missing directory (text output)" 73 alta-info "$T/no/dir/x.txt" \
   'alta-info -o "$T/no/dir/x.txt" "$SMALL"'
+for t in $TOOLS; do
+  expect_error "-o in a missing directory ($t)" 73 "$t" "cannot create '$T/no/dir/out'" \
+    "$(ok_cmd "$t") -o \"\$T/no/dir/out\""
+done
 mkdir -p "$T/o/a-directory"
 expect_error "-o naming a directory" 73 alta-write-text "$T/o/a-directory" \
   'alta-write-text -o "$T/o/a-directory" "$SMALL"'
@@ -484,6 +754,9 @@ expect_error "stdout full (alta-write-merl)" 74 alta-write-merl "No space left" 
   'alta-read-merl "$T/in/merl-zero.binary" | alta-write-merl > /dev/full'
 expect_error "stdout full (alta-reparam --list)" 74 alta-reparam "No space left" \
   'alta-reparam --list > /dev/full'
+for t in $TOOLS; do
+  expect_error "stdout full, plain run ($t)" 74 "$t" "No space left" "$(ok_cmd "$t") > /dev/full"
+done
 
 # A closed downstream pipe ends a tool quietly: SIGPIPE (141) or 0, no message.
 quiet_pipe() {
@@ -503,6 +776,11 @@ quiet_pipe "closed pipe (alta-reparam)" 'alta-reparam --to CARTESIAN "$T/in/gold
 quiet_pipe "closed pipe (alta-clip)" 'alta-clip "$T/in/gold.bin"'
 quiet_pipe "closed pipe (alta-read-merl)" 'alta-read-merl "$T/in/merl-zero.binary"'
 quiet_pipe "closed pipe (alta-write-merl)" 'alta-write-merl "$T/in/gold.bin"'
+for t in alta-fit alta-eval alta-compare alta-dump alta-export-glsl alta-export-cpp alta-export-matlab alta-info; do
+  quiet_pipe "closed pipe, plain run ($t)" "$(ok_cmd "$t")"
+done
+quiet_pipe "closed pipe (alta-eval on a grid)" 'alta-eval --grid merl "$LAMBERT"'
+quiet_pipe "closed pipe (alta-dump, many frames)" 'alta-dump "$T/in/gold.bin"'
 quiet_pipe "closed pipe with SIGPIPE ignored (alta-read-text)" \
   'trap "" PIPE; alta-read-text "$TAPE"'
 
