@@ -26,3 +26,24 @@ set_tests_properties(cli cases docs PROPERTIES
 add_test(NAME compat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat/check.sh ${ALTA_BIN_DIR})
 set_tests_properties(compat PROPERTIES
   ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Every tracked C++ file as .clang-format writes it (tests/format/check.sh,
+# which skips .clang-format-ignore's files). Off until the tree has been
+# reformatted: today most files drift.
+option(ALTA_CHECK_FORMAT "Test that every C++ file is formatted as .clang-format says" OFF)
+find_program(ALTA_CLANG_FORMAT clang-format)
+if(ALTA_CHECK_FORMAT)
+  if(NOT ALTA_CLANG_FORMAT)
+    message(FATAL_ERROR "ALTA_CHECK_FORMAT needs clang-format")
+  endif()
+  add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(format PROPERTIES LABELS format
+    ENVIRONMENT "CLANG_FORMAT=${ALTA_CLANG_FORMAT}")
+endif()
+# The check itself, on a small tree of its own, whether or not it is on
+# (skipped without clang-format).
+add_test(NAME format-selftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/selftest.sh)
+set_tests_properties(format-selftest PROPERTIES LABELS format SKIP_RETURN_CODE 77)
+if(ALTA_CLANG_FORMAT)
+  set_tests_properties(format-selftest PROPERTIES ENVIRONMENT "CLANG_FORMAT=${ALTA_CLANG_FORMAT}")
+endif()
