@@ -83,7 +83,9 @@ Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
         const double d = ya[ch] - yb[ch];
         norm += d * d;
         c.rms[ch] += d * d;
-        c.linf = std::max(c.linf, std::abs(d));
+        // A NaN difference stays in Linf as it does in the other figures
+        // (std::max would drop it), so that no tolerance accepts it.
+        if (!(std::abs(d) <= c.linf) && !std::isnan(c.linf)) c.linf = std::abs(d);
         if (ya[ch] != 0) {
           sum_rel += (d / ya[ch]) * (d / ya[ch]);
           ++rel_count;
