@@ -11,7 +11,22 @@ target_compile_options(alta_unit_tests PRIVATE ${ALTA_WARNINGS})
 target_compile_definitions(alta_unit_tests PRIVATE
   ALTA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ALTA_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
-gtest_discover_tests(alta_unit_tests DISCOVERY_TIMEOUT 60)
+# One ctest test per GoogleTest test, or, with ALTA_UNIT_SHARDS=N, N tests
+# that each run a shard of them in one process: the sanitizer build (the
+# debug preset) starts a process in about a second, which over some 500
+# tests is most of the time its unit tests take.
+set(ALTA_UNIT_SHARDS 0 CACHE STRING "Run the unit tests as this many ctest tests (0: one per test)")
+if(ALTA_UNIT_SHARDS GREATER 0)
+  math(EXPR last "${ALTA_UNIT_SHARDS} - 1")
+  foreach(i RANGE ${last})
+    math(EXPR n "${i} + 1")
+    add_test(NAME unit-shard-${n}-of-${ALTA_UNIT_SHARDS} COMMAND alta_unit_tests --gtest_brief=1)
+    set_tests_properties(unit-shard-${n}-of-${ALTA_UNIT_SHARDS} PROPERTIES LABELS unit
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${ALTA_UNIT_SHARDS};GTEST_SHARD_INDEX=${i}")
+  endforeach()
+else()
+  gtest_discover_tests(alta_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endif()
 
 # CLI tests and pipeline cases run the installed-layout binaries.
 set(ALTA_BIN_DIR ${CMAKE_BINARY_DIR}/bin)
@@ -21,10 +36,18 @@ add_test(NAME docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs.sh ${ALTA_B
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli cases docs PROPERTIES
   ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+# Labels select tests by kind (ctest -L cli); scripts/test-sanitizers.sh
+# runs the unit and CLI tests under the debug preset's sanitizers.
+set_tests_properties(cli PROPERTIES LABELS cli)
+set_tests_properties(cases PROPERTIES LABELS cases)
+set_tests_properties(docs PROPERTIES LABELS docs)
+# The longest tests start first, so that parallel jobs end together.
+set_tests_properties(cases PROPERTIES COST 1000)
+set_tests_properties(cli PROPERTIES COST 500)
 # What users get stays what it was when tests/compat/manifest.sha256 was
 # recorded (tests/compat/check.sh).
 add_test(NAME compat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat/check.sh ${ALTA_BIN_DIR})
-set_tests_properties(compat PROPERTIES
+set_tests_properties(compat PROPERTIES LABELS compat
   ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
 
 # Every tracked C++ file as .clang-format writes it (tests/format/check.sh,
