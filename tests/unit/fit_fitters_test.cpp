@@ -172,7 +172,9 @@ TEST(FitFitters, NloptGlobalAlgorithmWithinFiniteBounds) {
     ADD_FAILURE() << "an infinite bound was accepted";
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("lambert.kd"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("--fix"), std::string::npos) << e.what();
+    // The setting that keeps it, by the field a program maps to its flag.
+    EXPECT_NE(e.message({{"fix", "--fix"}}).find("(--fix lambert.kd)"), std::string::npos)
+        << e.what();
   }
   m.parameter("kd").upper = 1;
   m.parameter("ks").upper = 1;

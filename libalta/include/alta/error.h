@@ -6,10 +6,46 @@
 // nothing in libalta prints or exits by itself.
 #pragma once
 
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace alta {
+
+// Settings in messages. libalta names a setting by the field of the struct
+// that holds it, marked with field("numerator_terms"), never by a program's
+// flag: a program that reads the setting from a flag of its own renders the
+// message with a table of its names (FieldNames{{"numerator_terms", "--np"}},
+// cli::Tool::set_field_names), and every other reader sees the field's name.
+using FieldNames = std::map<std::string, std::string, std::less<>>;
+
+// The mark of a field's name inside a message (two control characters
+// around the name, which no message holds otherwise).
+inline std::string field(std::string_view name) {
+  return "\x1e" + std::string(name) + "\x1f";
+}
+
+// text with every field mark replaced by the field's name in names, or by
+// the field's own name where names has none.
+inline std::string with_field_names(std::string_view text, const FieldNames& names = {}) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t open = text.find('\x1e', i);
+    const std::size_t close = open == text.npos ? open : text.find('\x1f', open);
+    if (close == text.npos) {
+      out.append(text.substr(i));
+      break;
+    }
+    out.append(text.substr(i, open - i));
+    const std::string_view name = text.substr(open + 1, close - open - 1);
+    const auto it = names.find(name);
+    out.append(it == names.end() ? name : std::string_view(it->second));
+    i = close + 1;
+  }
+  return out;
+}
 
 // sysexits(3)-style codes, as documented in alta(7).
 enum class ExitCode : int {
@@ -23,14 +59,18 @@ enum class ExitCode : int {
   kIoError = 74,        // a read or write error
 };
 
+// what() names settings by their fields; message(names) by a program's
+// names for them.
 class Error : public std::runtime_error {
  public:
   Error(ExitCode code, const std::string& message)
-      : std::runtime_error(message), code_(code) {}
+      : std::runtime_error(with_field_names(message)), code_(code), text_(message) {}
   ExitCode code() const { return code_; }
+  std::string message(const FieldNames& names) const { return with_field_names(text_, names); }
 
  private:
   ExitCode code_;
+  std::string text_;  // with the marks of field()
 };
 
 // A bad command line: unknown names, malformed option values.

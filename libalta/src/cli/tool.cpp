@@ -93,11 +93,11 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
     // failure: its output stands, and its message is no error.
     if (e.code() == ExitCode::kNegativeAnswer) {
       finish_output();
-      std::cerr << name_ << ": " << e.what() << '\n';
+      std::cerr << name_ << ": " << e.message(field_names_) << '\n';
       return static_cast<int>(e.code());
     }
     discard_output();
-    std::cerr << name_ << ": error: " << e.what() << '\n';
+    std::cerr << name_ << ": error: " << e.message(field_names_) << '\n';
     return static_cast<int>(e.code());
   } catch (const std::bad_alloc&) {
     clear_progress();
@@ -177,13 +177,13 @@ std::unique_ptr<stream::SampleSink> Tool::with_history(stream::SampleSink& next)
 void Tool::verbose(const std::string& message) const {
   if (verbosity_ == 0) return;
   clear_progress();
-  std::cerr << name_ << ": " << message << '\n';
+  std::cerr << name_ << ": " << with_field_names(message, field_names_) << '\n';
 }
 
 void Tool::warn(const std::string& message) const {
   if (quiet_) return;
   clear_progress();
-  std::cerr << name_ << ": warning: " << message << '\n';
+  std::cerr << name_ << ": warning: " << with_field_names(message, field_names_) << '\n';
 }
 
 bool Tool::progress_wanted() const {

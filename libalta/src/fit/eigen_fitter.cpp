@@ -154,7 +154,7 @@ std::string describe(Eigen::LevenbergMarquardtSpace::Status status) {
     case GtolTooSmall:
       return "the residual is orthogonal to the Jacobian (machine precision)";
     case Running:
-      return "reached --max-iterations";
+      return "reached " + field("max_iterations");
     case ImproperInputParameters:
       return "improper input parameters";
     case UserAsked:

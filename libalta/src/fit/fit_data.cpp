@@ -16,7 +16,8 @@ namespace alta::fit {
 void FitData::begin(const stream::Header& header) {
   if (!param::is_directional(header.parametrization))
     throw DataError("the data's parametrization is UNKNOWN_INPUT: analytic models need "
-                    "directions; --fitter rational-ls fits any coordinates");
+                    "directions; " +
+                    field("fitter") + " rational-ls fits any coordinates");
   header_ = header;
   count_ = 0;
   directions_.clear();

@@ -90,13 +90,14 @@ void FitOptions::validate() const {
   if (const FitterEntry* f = find_fitter(fitter); f->has_algorithms)
     check_nlopt_algorithm(algorithm);
   else if (!algorithm.empty())
-    throw UsageError("the " + std::string(f->name) + " fitter has no --algorithm " +
-                     in_quotes(algorithm) + "; --algorithm is for --fitter nlopt");
-  if (multistart < 1) throw UsageError("--multistart must be at least 1");
-  if (max_iterations < 1) throw UsageError("--max-iterations must be at least 1");
-  if (threads < 1) throw UsageError("--threads must be at least 1");
+    throw UsageError("the " + std::string(f->name) + " fitter has no " + field("algorithm") +
+                     " " + in_quotes(algorithm) + "; " + field("algorithm") + " is for " +
+                     field("fitter") + " nlopt");
+  if (multistart < 1) throw UsageError(field("multistart") + " must be at least 1");
+  if (max_iterations < 1) throw UsageError(field("max_iterations") + " must be at least 1");
+  if (threads < 1) throw UsageError(field("threads") + " must be at least 1");
   if (max_theta > std::numbers::pi / 2 + 1e-12)
-    throw UsageError("--max-theta must be at most 90 degrees");
+    throw UsageError(field("max_theta") + " must be at most 90 degrees");
 }
 
 double FitOptions::effective_max_theta() const {

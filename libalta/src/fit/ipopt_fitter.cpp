@@ -133,7 +133,7 @@ std::string describe(Ipopt::SolverReturn status) {
     case Ipopt::SUCCESS:
       return "optimal solution found";
     case Ipopt::MAXITER_EXCEEDED:
-      return "reached --max-iterations";
+      return "reached " + field("max_iterations");
     case Ipopt::CPUTIME_EXCEEDED:
       return "reached the time limit";
     case Ipopt::STOP_AT_TINY_STEP:

@@ -441,27 +441,28 @@ LeastSquaresSummary run(RationalFunction& f, const RationalData& data,
 
 }  // namespace
 
+void check_terms(std::string_view name, int terms) {
+  if (terms < 1) throw UsageError(field(name) + " must be at least 1");
+}
+
 void LeastSquaresOptions::validate() const {
-  auto check_size = [](int terms, int degree, const char* what) {
-    if (terms < 0) throw UsageError(std::string("--") + what + " must be at least 1");
+  // what: "numerator" or "denominator", the prefix of its fields' names.
+  auto check_size = [](int terms, int degree, const std::string& what) {
+    if (terms != 0) check_terms(what + "_terms", terms);
     if (terms == 0 && degree < 0)
-      throw UsageError(std::string("the ") +
-                       (std::string_view(what) == "np" ? "numerator" : "denominator") +
-                       " needs a size: give --" + what + " N (terms) or --" +
-                       (std::string_view(what) == "np" ? "numerator" : "denominator") +
-                       "-degree D");
+      throw UsageError("the " + what + " needs a size: give " + field(what + "_terms") +
+                       " N (terms) or " + field(what + "_degree") + " D");
     if (terms > kMaxTerms)
-      throw UsageError(std::string("--") + what + " must be at most " +
-                       std::to_string(kMaxTerms));
+      throw UsageError(field(what + "_terms") + " must be at most " + std::to_string(kMaxTerms));
   };
-  check_size(numerator_terms, numerator_degree, "np");
-  check_size(denominator_terms, denominator_degree, "nq");
+  check_size(numerator_terms, numerator_degree, "numerator");
+  check_size(denominator_terms, denominator_degree, "denominator");
   if (reweighting_iterations < 1)
     throw UsageError("the linearized problem needs at least one solve (reweighting iterations)");
-  if (max_iterations < 0) throw UsageError("--max-iterations must be at least 0");
+  if (max_iterations < 0) throw UsageError(field("max_iterations") + " must be at least 0");
   if (!(tolerance > 0) || !std::isfinite(tolerance))
-    throw UsageError("--tolerance must be a positive number");
-  if (threads < 1) throw UsageError("--threads must be at least 1");
+    throw UsageError(field("tolerance") + " must be a positive number");
+  if (threads < 1) throw UsageError(field("threads") + " must be at least 1");
 }
 
 int LeastSquaresOptions::numerator_count(int dim_in) const {
@@ -498,10 +499,10 @@ LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquare
 
 LeastSquaresSummary refine_least_squares(RationalFunction& function, const RationalData& data,
                                          const LeastSquaresOptions& options) {
-  if (options.max_iterations < 0) throw UsageError("--max-iterations must be at least 0");
+  if (options.max_iterations < 0) throw UsageError(field("max_iterations") + " must be at least 0");
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
-    throw UsageError("--tolerance must be a positive number");
-  if (options.threads < 1) throw UsageError("--threads must be at least 1");
+    throw UsageError(field("tolerance") + " must be a positive number");
+  if (options.threads < 1) throw UsageError(field("threads") + " must be at least 1");
   check_shapes(function, data);
   return run(function, data, options, false);
 }

@@ -89,7 +89,7 @@ std::string describe(nlopt_result r) {
     case NLOPT_XTOL_REACHED:
       return "relative change of the parameters below 1e-10 (xtol_rel)";
     case NLOPT_MAXEVAL_REACHED:
-      return "reached --max-iterations evaluations (maxeval)";
+      return "reached " + field("max_iterations") + " evaluations (maxeval)";
     case NLOPT_MAXTIME_REACHED:
       return "reached the time limit";
     case NLOPT_FAILURE:
@@ -185,7 +185,7 @@ model::FitSummary fit_with_nlopt(model::Model& model, const FitData& data,
         throw UsageError("nlopt algorithm " + algorithm_name +
                          " searches within finite bounds, but " + in_quotes(name) + " lies in [" +
                          io::format_double(problem.lower()[i]) + ", " +
-                         io::format_double(problem.upper()[i]) + "]: fix it (--fix " + parameter +
+                         io::format_double(problem.upper()[i]) + "]: fix it (" + field("fix") + " " + parameter +
                          "), use a model whose parameters are bounded, or a local algorithm "
                          "(LD_LBFGS, LN_BOBYQA)");
       }

@@ -120,7 +120,7 @@ stream::SampleView RationalData::block(std::size_t b) const {
 
 void RationalData::make_intervals(double dt, IntervalWidth width) {
   if (!std::isfinite(dt) || dt < 0)
-    throw UsageError(std::string(width == IntervalWidth::kAbsolute ? "--dt" : "--dt-relative") +
+    throw UsageError(field(width == IntervalWidth::kAbsolute ? "dt" : "dt_relative") +
                      " must be a finite number at least 0, not " + number(dt));
   lower_.resize(values_.size());
   upper_.resize(values_.size());

@@ -1,4 +1,4 @@
-#include "alta/fit/rational_fit.h"
+#include "fit/rational_fit.h"
 
 #include <limits>
 
@@ -57,7 +57,8 @@ model::Model fit_ls(RationalData& data, const RationalFitOptions& options) {
         " sample-channel pairs): the function has poles inside the data" +
         std::string(options.least_squares.keep_denominator_sign
                         ? ""
-                        : "; without --allow-poles rational-ls keeps q of one sign at the samples"));
+                        : "; without " + field("allow_poles") +
+                              " rational-ls keeps q of one sign at the samples"));
   return m;
 }
 
@@ -95,7 +96,8 @@ Options interval_options(const RationalFitOptions& o) {
 void require_terms(const RationalFitOptions& o) {
   const auto& ls = o.least_squares;
   if (ls.numerator_terms < 1 || ls.denominator_terms < 1)
-    throw UsageError(o.fitter + " needs --np N and --nq N (numbers of terms, at least 1)");
+    throw UsageError(o.fitter + " needs " + field("numerator_terms") + " N and " +
+                     field("denominator_terms") + " N (numbers of terms, at least 1)");
 }
 
 model::Model fit_qp(RationalData& data, const RationalFitOptions& options) {
@@ -111,7 +113,8 @@ model::Model fit_parallel(RationalData& data, const RationalFitOptions& options)
   p.max_total_terms = options.max_total_terms;
   p.threads = options.least_squares.threads;
   if (p.max_total_terms < 1)
-    throw UsageError("rational-parallel needs --max-terms N, the largest np + nq to try");
+    throw UsageError("rational-parallel needs " + field("max_total_terms") +
+                     " N, the largest np + nq to try");
   p.validate();
   const auto r = fit_vertical_segments_parallel(data, p);
   return interval_model(data, {r.function, r.summary}, r.summary.interpolates);
@@ -159,8 +162,8 @@ void RationalFitOptions::validate() const {
   if (!sizes_searched) least_squares.validate();
   if (!solver.empty()) parse_qp_backend(solver);
   if (util::iequals(fitter, "rational-ls") && !solver.empty())
-    throw UsageError("rational-ls solves its own linear systems: --solver is for the interval "
-                     "fitters (rational-qp, rational-parallel, rational-dca)");
+    throw UsageError("rational-ls solves its own linear systems: " + field("solver") +
+                     " is for the interval fitters (rational-qp, rational-parallel, rational-dca)");
   if (dt >= 0 && !std::isfinite(dt))
     throw UsageError("the interval half-width must be finite, not " + io::format_double(dt));
 }

@@ -181,7 +181,8 @@ void check_data(const RationalData& data, int unknowns) {
   if (!data.has_intervals())
     throw DataError(
         "the data has no intervals (vertical segments): give them in the data, or make them "
-        "with --dt or --dt-relative");
+        "with " +
+        field("dt") + " or " + field("dt_relative"));
   if (data.count() < static_cast<std::size_t>(unknowns))
     throw DataError("the data has " + std::to_string(data.count()) + " samples, fewer than the " +
                     std::to_string(unknowns) + " coefficients (np + nq) of each channel");

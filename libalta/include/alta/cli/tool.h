@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "alta/error.h"
 #include "alta/stream/header.h"
 #include "alta/stream/reader.h"
 #include "alta/stream/sink.h"
@@ -79,6 +80,12 @@ class Tool {
   // The command line as a shell would re-run it, for a header's history.
   const std::string& command_line() const { return command_line_; }
 
+  // The tool's names for the settings libalta's messages name by their
+  // fields (error.h): {"numerator_terms", "--np"}. Errors, warnings and
+  // verbose lines are shown with them.
+  void set_field_names(FieldNames names) { field_names_ = std::move(names); }
+  const FieldNames& field_names() const { return field_names_; }
+
   int verbosity() const { return verbosity_; }
   bool quiet() const { return quiet_; }
   // "alta-x: message" on stderr, only with -v.
@@ -116,6 +123,7 @@ class Tool {
   mutable bool progress_shown_ = false;
   mutable std::chrono::steady_clock::time_point progress_drawn_{};
   std::string command_line_;
+  FieldNames field_names_;
   std::unique_ptr<stream::StreamReader> reader_;
   std::unique_ptr<stream::StreamWriter> writer_;
   std::unique_ptr<stream::SampleSink> stamped_output_;

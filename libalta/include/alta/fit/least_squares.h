@@ -46,6 +46,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "alta/rational/basis.h"
 #include "alta/fit/rational_data.h"
@@ -104,6 +105,10 @@ struct LeastSquaresOptions {
   int numerator_count(int dim_in) const;
   int denominator_count(int dim_in) const;
 };
+
+// The one check of a size given as a number of terms (field: the name of
+// the field that holds it): throws UsageError unless terms is at least 1.
+void check_terms(std::string_view field, int terms);
 
 // What a fit did. Errors are of the returned function, over every sample
 // and channel: e_ic = f_c(u_i) - y_ic.

@@ -21,6 +21,7 @@
 
 #include "alta/error.h"
 #include "alta/model/component.h"
+#include "alta/model/fit_summary.h"
 #include "alta/model/geometry.h"
 #include "alta/param/parametrization.h"
 #include "alta/rational/rational_function.h"
@@ -45,32 +46,6 @@ struct ComponentInstance {
 
 struct Term {
   std::vector<ComponentInstance> factors;  // the lobe first, then its factors
-};
-
-// What a fit did, stored with the model it produced.
-struct FitSummary {
-  std::string fitter;
-  std::string metric;
-  std::string termination;
-  bool converged = false;
-  int iterations = 0;
-  double initial_cost = 0;
-  double final_cost = 0;
-  double seconds = 0;
-  std::uint64_t samples = 0;
-  // The fitted function's errors over the samples and channels, where the
-  // fitter measured them (NaN: not measured): sqrt(mean over samples of the
-  // sum over channels of e^2), and max |e|.
-  double l2 = std::numeric_limits<double>::quiet_NaN();
-  double linf = std::numeric_limits<double>::quiet_NaN();
-  // Sample-channel intervals the fitter checked, and of those how many the
-  // function's value misses.
-  std::uint64_t intervals_checked = 0;
-  std::uint64_t intervals_violated = 0;
-  // What the fitter found wrong with its result, for the user (alta-fit
-  // prints them as warnings); not stored in the model file.
-  std::vector<std::string> warnings;
-  bool empty() const { return fitter.empty(); }
 };
 
 // A model that is a rational function of the coordinates of a

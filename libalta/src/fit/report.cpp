@@ -1,0 +1,62 @@
+#include "alta/fit/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "alta/error.h"
+#include "alta/io/number_format.h"
+
+namespace alta::fit {
+
+std::vector<std::string> report(const model::Model& model) {
+  const auto& s = model.fit_summary();
+  std::vector<std::string> lines;
+  // The interval fitters start from no cost of their own.
+  const std::string costs =
+      std::isfinite(s.initial_cost)
+          ? "cost " + io::format_double(s.initial_cost) + " -> " + io::format_double(s.final_cost)
+          : "sum of squares " + io::format_double(s.final_cost);
+  lines.push_back("fitter " + s.fitter + ", metric " + s.metric + ", " + std::to_string(s.samples) +
+                  " samples: " + costs + " in " + std::to_string(s.iterations) + " iterations, " +
+                  io::format_double(std::round(s.seconds * 1000) / 1000) + " s; " + s.termination);
+  if (std::isfinite(s.l2))
+    lines.push_back("L2 " + io::format_double(s.l2) + ", Linf " + io::format_double(s.linf) +
+                    (s.intervals_checked
+                         ? ", " + std::to_string(s.intervals_violated) + " of " +
+                               std::to_string(s.intervals_checked) + " intervals missed"
+                         : std::string()));
+  std::vector<double> x(static_cast<std::size_t>(model.free_count()));
+  model.get_free(x.data());
+  const auto names = model.free_names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    lines.push_back("  " + names[i] + " = " + io::format_double(x[i]));
+  return lines;
+}
+
+std::function<void(const FitProgress&)> progress_line(
+    std::function<bool()> due, std::function<void(const std::string&)> show) {
+  return [due = std::move(due), show = std::move(show), start = -1](const FitProgress& p) mutable {
+    if (p.start == start && !due()) return;
+    start = p.start;
+    char line[160];
+    if (p.starts > 1)
+      std::snprintf(line, sizeof line, "start %d/%d, iteration %d, cost %.3g, %.1f s", p.start + 1,
+                    p.starts, p.iteration, p.cost, p.seconds);
+    else
+      std::snprintf(line, sizeof line, "iteration %d, cost %.3g, %.1f s", p.iteration, p.cost,
+                    p.seconds);
+    show(line);
+  };
+}
+
+void conclude(const FitSummary& s, bool require_convergence,
+              const std::function<void(const std::string&)>& warn) {
+  for (const auto& w : s.warnings) warn(w);
+  if (s.converged) return;
+  if (require_convergence)
+    throw Error(ExitCode::kNegativeAnswer, "the fit did not converge: " + s.termination);
+  warn("the fit did not converge: " + s.termination);
+}
+
+}  // namespace alta::fit
