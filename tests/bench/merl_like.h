@@ -53,7 +53,7 @@ inline bool above_horizon(double th, double td, double pd) {
   return wiz > 0 && woz > 0;
 }
 
-inline alta::rational::RationalData synthesize(std::size_t n, int channels) {
+inline alta::fit::RationalData synthesize(std::size_t n, int channels) {
   std::mt19937_64 rng(20120501);
   std::uniform_real_distribution<double> u(0, 1);
   alta::stream::Header h;
@@ -70,14 +70,14 @@ inline alta::rational::RationalData synthesize(std::size_t n, int channels) {
       y[static_cast<std::size_t>(c)] = brdf(c, in[0], in[1], in[2]);
     b.push_back(in, y.data());
   }
-  return alta::rational::RationalData::from_samples(h, b);
+  return alta::fit::RationalData::from_samples(h, b);
 }
 
-inline alta::rational::RationalData read(const std::string& path) {
+inline alta::fit::RationalData read(const std::string& path) {
   alta::stream::SampleCollector c;
   alta::io::read_alta_data(path, c);
   auto& d = c.datasets().at(0);
-  return alta::rational::RationalData::from_samples(d.header, d.samples);
+  return alta::fit::RationalData::from_samples(d.header, d.samples);
 }
 
 }  // namespace alta_bench

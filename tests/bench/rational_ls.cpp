@@ -1,4 +1,4 @@
-// alta-bench-rational-ls: times rational-ls (alta::rational::fit_least_squares)
+// alta-bench-rational-ls: times rational-ls (alta::fit::fit_least_squares)
 // on a MERL-like 3-D dataset, the case ALTA timed for its Chebyshev rational
 // fitter (np = 100, nq = 50: 6.8 s, 198 MB).
 //
@@ -24,7 +24,7 @@ struct Options {
   std::size_t samples = 68579;
   int channels = 3;
   std::string input;
-  alta::rational::LeastSquaresOptions fit;
+  alta::fit::LeastSquaresOptions fit;
 };
 
 }  // namespace
@@ -55,15 +55,15 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     o.fit.basis = alta::rational::parse_basis(basis);
-    o.fit.gram_method = gram == "products"  ? alta::rational::GramMethod::kProducts
-                        : gram == "moments" ? alta::rational::GramMethod::kMoments
-                                            : alta::rational::GramMethod::kAuto;
+    o.fit.gram_method = gram == "products"  ? alta::fit::GramMethod::kProducts
+                        : gram == "moments" ? alta::fit::GramMethod::kMoments
+                                            : alta::fit::GramMethod::kAuto;
     const auto t0 = std::chrono::steady_clock::now();
     const auto data = o.input.empty() ? alta_bench::synthesize(o.samples, o.channels)
                                       : alta_bench::read(o.input);
     const double prepare =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const auto r = alta::rational::fit_least_squares(data, o.fit);
+    const auto r = alta::fit::fit_least_squares(data, o.fit);
     const auto& s = r.summary;
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);

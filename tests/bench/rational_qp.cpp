@@ -23,7 +23,7 @@
 
 namespace {
 
-void print(const alta::rational::IntervalFitSummary& s) {
+void print(const alta::fit::IntervalFitSummary& s) {
   std::printf(
       "%-17s %-15s np %2d nq %2d  interpolates %-3s violated %6llu  L2 %.6g  Linf %.6g  "
       "programs %4d  active %6llu  %.4f s\n  %s\n",
@@ -42,10 +42,10 @@ int main(int argc, char** argv) {
   int channels = 1;
   double dt = -1, dt_relative = -1;
   std::string fitter = "qp", backend = "all", basis = "chebyshev";
-  alta::rational::VerticalSegmentOptions qp;
+  alta::fit::VerticalSegmentOptions qp;
   qp.numerator_terms = 4;
   qp.denominator_terms = 4;
-  alta::rational::ParallelOptions parallel;
+  alta::fit::ParallelOptions parallel;
   parallel.max_total_terms = 8;
   int dca_iterations = 100;
   CLI::App app{"Times the vertical-segment rational fitters and their QP/LP backends"};
@@ -81,37 +81,37 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     qp.basis = alta::rational::parse_basis(basis);
-    alta::rational::RationalData data =
+    alta::fit::RationalData data =
         merl ? alta_bench::synthesize(samples, channels) : alta_bench::read(input);
-    if (dt >= 0) data.make_intervals(dt, alta::rational::IntervalWidth::kAbsolute);
+    if (dt >= 0) data.make_intervals(dt, alta::fit::IntervalWidth::kAbsolute);
     if (dt_relative >= 0)
-      data.make_intervals(dt_relative, alta::rational::IntervalWidth::kRelative);
+      data.make_intervals(dt_relative, alta::fit::IntervalWidth::kRelative);
     std::printf("data: %zu samples, %d coordinates, %d channels, intervals %s\n", data.count(),
                 data.dim_in(), data.channels(), data.has_intervals() ? "yes" : "no");
-    std::vector<alta::rational::QpBackend> backends;
+    std::vector<alta::fit::QpBackend> backends;
     if (backend == "all")
-      backends.assign(alta::rational::all_qp_backends().begin(),
-                      alta::rational::all_qp_backends().end());
+      backends.assign(alta::fit::all_qp_backends().begin(),
+                      alta::fit::all_qp_backends().end());
     else
-      backends.push_back(alta::rational::parse_qp_backend(backend));
-    for (alta::rational::QpBackend b : backends) {
+      backends.push_back(alta::fit::parse_qp_backend(backend));
+    for (alta::fit::QpBackend b : backends) {
       // rational-dca solves linear programs, which goldfarb-idnani does not.
-      if (fitter == "dca" && b == alta::rational::QpBackend::kGoldfarbIdnani) continue;
+      if (fitter == "dca" && b == alta::fit::QpBackend::kGoldfarbIdnani) continue;
       if (fitter == "qp") {
         qp.backend = b;
-        print(alta::rational::fit_vertical_segments(data, qp).summary);
+        print(alta::fit::fit_vertical_segments(data, qp).summary);
       } else if (fitter == "parallel") {
         parallel.fit = qp;
         parallel.fit.backend = b;
-        print(alta::rational::fit_vertical_segments_parallel(data, parallel).summary);
+        print(alta::fit::fit_vertical_segments_parallel(data, parallel).summary);
       } else {
-        alta::rational::DcaOptions d;
+        alta::fit::DcaOptions d;
         d.basis = qp.basis;
         d.numerator_terms = qp.numerator_terms;
         d.denominator_terms = qp.denominator_terms;
         d.max_iterations = dca_iterations;
         d.backend = b;
-        print(alta::rational::fit_dca(data, d).summary);
+        print(alta::fit::fit_dca(data, d).summary);
       }
     }
     return 0;

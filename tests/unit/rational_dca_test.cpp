@@ -13,8 +13,10 @@
 #include "rational_test_data.h"
 #include "test_util.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
+
+using namespace alta::rational;
 
 RationalData kirby2() { return test::rational_data("Kirby2.dat"); }
 
@@ -131,4 +133,4 @@ TEST(RationalDca, BadOptions) {
 }
 
 }  // namespace
-}  // namespace alta::rational
+}  // namespace alta::fit

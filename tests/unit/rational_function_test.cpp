@@ -17,6 +17,10 @@
 namespace alta::rational {
 namespace {
 
+using fit::function_for_data;
+using fit::IntervalWidth;
+using fit::RationalData;
+
 // Points in [-1, 1], both ends included, and a few beyond, where the
 // recurrences must still give the polynomials.
 std::vector<double> test_points() {

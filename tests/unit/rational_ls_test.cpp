@@ -16,8 +16,10 @@
 #include "rational_test_data.h"
 #include "test_util.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
+
+using namespace alta::rational;
 
 RationalData kirby2() { return test::rational_data("Kirby2.dat"); }
 
@@ -404,4 +406,4 @@ TEST(RationalLeastSquares, KeepsTheDenominatorsSignAtTheSamplesUnlessAllowedPole
 }
 
 }  // namespace
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -17,8 +17,10 @@
 #include "rational_test_data.h"
 #include "test_util.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
+
+using namespace alta::rational;
 
 RationalData kirby2_with_intervals(double dt) {
   RationalData data = test::rational_data("Kirby2.dat");
@@ -562,4 +564,4 @@ TEST(RationalParallel, SaysClearlyWhenNoAllowedSizeInterpolates) {
 }
 
 }  // namespace
-}  // namespace alta::rational
+}  // namespace alta::fit

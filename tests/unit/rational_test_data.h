@@ -13,11 +13,11 @@
 namespace alta::test {
 
 // The first dataset of tests/data/NAME (ALTA text).
-inline rational::RationalData rational_data(const std::string& name) {
+inline fit::RationalData rational_data(const std::string& name) {
   stream::SampleCollector collector;
   io::read_alta_data(test_data(name), collector);
   auto& d = collector.datasets().at(0);
-  return rational::RationalData::from_samples(d.header, d.samples);
+  return fit::RationalData::from_samples(d.header, d.samples);
 }
 
 inline stream::Header unknown_input(int dim_in, int dim_out) {

@@ -12,7 +12,7 @@
 #include "alta/error.h"
 #include "fit/interval_support.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -199,4 +199,4 @@ IntervalFitResult fit_dca(const RationalData& data, const DcaOptions& options) {
   return r;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -62,7 +62,7 @@ model::Model analytic_model(const DatasetSource& input, const FitRequest& r, con
   if (!r.init.value_or("").empty()) init = model::read_model(*r.init);
   if (init && init->rational())
     throw UsageError("the " + field("init") + " model is a rational function; fit one with " +
-                     field("fitter") + " " + rational::rational_fitter_names().front());
+                     field("fitter") + " " + rational_fitter_names().front());
   const std::string expression = r.model.value_or("").empty() ? init->expression() : *r.model;
   // Say what is wrong with the model before reading any data.
   model::Model::parse(expression, 1);
@@ -83,10 +83,10 @@ model::Model analytic_model(const DatasetSource& input, const FitRequest& r, con
 
 model::Model rational_model(const DatasetSource& input, const FitRequest& r, const FitHooks& hooks,
                             stream::Header& header) {
-  rational::RationalData data;
+  RationalData data;
   read_first(input, data, hooks);
   header = data.header();
-  return rational::fit_rational(data, rational_options(r));
+  return fit_rational(data, rational_options(r));
 }
 
 }  // namespace

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <vector>
 
-namespace alta::rational {
+namespace alta::fit {
 
-BasisTable::BasisTable(const RationalData& data, Basis basis, int terms) {
-  const RationalFunction frame = function_for_data(data, basis, terms, terms);
-  const BasisFunctions& functions = frame.basis_functions();
+BasisTable::BasisTable(const RationalData& data, rational::Basis basis, int terms) {
+  const rational::RationalFunction frame = function_for_data(data, basis, terms, terms);
+  const rational::BasisFunctions& functions = frame.basis_functions();
   const auto n = static_cast<Eigen::Index>(data.count());
   phi_.resize(n, terms);
   t_.resize(n, data.dim_in());
@@ -21,7 +21,7 @@ BasisTable::BasisTable(const RationalData& data, Basis basis, int terms) {
   }
 }
 
-void measure_interval_fit(const RationalFunction& f, const RationalData& data,
+void measure_interval_fit(const rational::RationalFunction& f, const RationalData& data,
                           IntervalFitSummary& s) {
   s.numerator_terms = f.numerator_terms();
   s.denominator_terms = f.denominator_terms();
@@ -57,4 +57,4 @@ void check_term_counts(int numerator_terms, int denominator_terms) {
                      std::to_string(denominator_terms));
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

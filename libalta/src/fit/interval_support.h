@@ -10,7 +10,7 @@
 #include "alta/rational/rational_function.h"
 #include "alta/fit/vertical_segments.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 // phi_j(t_i), j < terms, for every sample i, with t_i the sample's
 // coordinates mapped to the unit box of function_for_data. The
@@ -20,7 +20,7 @@ class BasisTable {
  public:
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-  BasisTable(const RationalData& data, Basis basis, int terms);
+  BasisTable(const RationalData& data, rational::Basis basis, int terms);
 
   std::size_t count() const { return static_cast<std::size_t>(phi_.rows()); }
   int terms() const { return static_cast<int>(phi_.cols()); }
@@ -43,7 +43,7 @@ void check_term_counts(int numerator_terms, int denominator_terms);
 // Fills the summary's sizes, samples, l2, linf, violated_intervals and
 // interpolates from function's values at data's samples, by
 // RationalFunction::evaluate.
-void measure_interval_fit(const RationalFunction& function, const RationalData& data,
+void measure_interval_fit(const rational::RationalFunction& function, const RationalData& data,
                           IntervalFitSummary& summary);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

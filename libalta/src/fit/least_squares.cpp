@@ -14,7 +14,7 @@
 #include "alta/error.h"
 #include "fit/normal_equations.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 // Largest number of terms of p or of q: beyond it the Gram matrices alone
@@ -258,7 +258,7 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
                     ") reached";
 }
 
-void check_shapes(const RationalFunction& f, const RationalData& data) {
+void check_shapes(const rational::RationalFunction& f, const RationalData& data) {
   if (f.dim_in() != data.dim_in() || f.channels() != data.channels())
     throw DataError("a rational function of " + std::to_string(f.dim_in()) + " coordinates and " +
                     std::to_string(f.channels()) + " channels does not fit data of " +
@@ -274,7 +274,7 @@ void check_shapes(const RationalFunction& f, const RationalData& data) {
 
 // The summary's figures of the final function, over every sample and
 // channel, from the very values evaluate() gives.
-void measure(const RationalFunction& f, const RationalData& data, int threads,
+void measure(const rational::RationalFunction& f, const RationalData& data, int threads,
              LeastSquaresSummary& s) {
   const int t = std::clamp(threads, 1, NormalEquations::kLanes);
   const std::size_t blocks = data.block_count();
@@ -342,7 +342,7 @@ void measure(const RationalFunction& f, const RationalData& data, int threads,
 
 // Runs the stages on channel c of f, from f's coefficients (which it does
 // not change: the result is in `point`).
-ChannelOutcome fit_channel(NormalEquations& equations, const RationalFunction& f, int c,
+ChannelOutcome fit_channel(NormalEquations& equations, const rational::RationalFunction& f, int c,
                            const LeastSquaresOptions& options, bool linear_stages, Point& point,
                            double& start_cost) {
   const auto a = f.numerator(c);
@@ -395,7 +395,7 @@ ChannelOutcome fit_channel(NormalEquations& equations, const RationalFunction& f
 
 // Runs the stages on every channel of f, from f's coefficients, the
 // channels side by side so that each pass over the data serves them all.
-LeastSquaresSummary run(RationalFunction& f, const RationalData& data,
+LeastSquaresSummary run(rational::RationalFunction& f, const RationalData& data,
                         const LeastSquaresOptions& options, bool linear_stages) {
   const auto start = std::chrono::steady_clock::now();
   LeastSquaresSummary s;
@@ -467,13 +467,13 @@ void LeastSquaresOptions::validate() const {
 
 int LeastSquaresOptions::numerator_count(int dim_in) const {
   if (numerator_terms > 0) return numerator_terms;
-  return static_cast<int>(std::min<std::size_t>(terms_for_degree(dim_in, numerator_degree),
+  return static_cast<int>(std::min<std::size_t>(rational::terms_for_degree(dim_in, numerator_degree),
                                                 kMaxTerms + 1));
 }
 
 int LeastSquaresOptions::denominator_count(int dim_in) const {
   if (denominator_terms > 0) return denominator_terms;
-  return static_cast<int>(std::min<std::size_t>(terms_for_degree(dim_in, denominator_degree),
+  return static_cast<int>(std::min<std::size_t>(rational::terms_for_degree(dim_in, denominator_degree),
                                                 kMaxTerms + 1));
 }
 
@@ -490,14 +490,14 @@ LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquare
   } else {
     const std::vector<double> lo(static_cast<std::size_t>(data.dim_in()), -1.0),
         hi(static_cast<std::size_t>(data.dim_in()), 1.0);
-    r.function = RationalFunction(options.basis, data.dim_in(), data.channels(), np, nq, lo, hi);
+    r.function = rational::RationalFunction(options.basis, data.dim_in(), data.channels(), np, nq, lo, hi);
   }
   check_shapes(r.function, data);
   r.summary = run(r.function, data, options, true);
   return r;
 }
 
-LeastSquaresSummary refine_least_squares(RationalFunction& function, const RationalData& data,
+LeastSquaresSummary refine_least_squares(rational::RationalFunction& function, const RationalData& data,
                                          const LeastSquaresOptions& options) {
   if (options.max_iterations < 0) throw UsageError(field("max_iterations") + " must be at least 0");
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
@@ -507,4 +507,4 @@ LeastSquaresSummary refine_least_squares(RationalFunction& function, const Ratio
   return run(function, data, options, false);
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

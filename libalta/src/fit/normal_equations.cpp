@@ -10,7 +10,7 @@
 #include <thread>
 #include <utility>
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -22,14 +22,14 @@ constexpr std::size_t kMaxIndexTable = std::size_t{1} << 22;
 constexpr std::size_t kMaxProductTerms = std::size_t{1} << 24;
 
 // phi_a phi_b = sum of c phi_g over the (g, c) returned, for one coordinate.
-std::vector<std::pair<int, double>> product_1d(Basis basis, int a, int b) {
+std::vector<std::pair<int, double>> product_1d(rational::Basis basis, int a, int b) {
   switch (basis) {
-    case Basis::kMonomial:
+    case rational::Basis::kMonomial:
       return {{a + b, 1.0}};
-    case Basis::kChebyshev:
+    case rational::Basis::kChebyshev:
       if (a == 0 || b == 0) return {{a + b, 1.0}};
       return {{a + b, 0.5}, {std::abs(a - b), 0.5}};
-    case Basis::kLegendre: {
+    case rational::Basis::kLegendre: {
       // Adams (1878): P_a P_b = sum_k A_{a-k} A_k A_{b-k} / A_{a+b-k}
       //   * (2a + 2b - 4k + 1) / (2a + 2b - 2k + 1) * P_{a+b-2k},
       // A_n = (2n - 1)!! / n!; every coefficient is positive.
@@ -90,7 +90,7 @@ bool PointCost::finite() const { return std::isfinite(sum) && std::isfinite(max)
 struct NormalEquations::Moments {
   // The five moments, by weight: s^2, s^2 v, s^2 v^2, s r, s v r.
   static constexpr int kCount = 5;
-  BasisFunctions functions;
+  rational::BasisFunctions functions;
   // How many terms moment k sums (the degree its products reach).
   std::array<Eigen::Index, kCount> size{};
   // The moments as columns, longest first: column c holds moment
@@ -102,24 +102,24 @@ struct NormalEquations::Moments {
   std::vector<double> weight;
 
   // Null when the moments would not pay (or not fit).
-  static std::unique_ptr<Moments> make(const RationalFunction& shape, GramMethod method);
+  static std::unique_ptr<Moments> make(const rational::RationalFunction& shape, GramMethod method);
 };
 
 std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
-    const RationalFunction& shape, GramMethod method) {
+    const rational::RationalFunction& shape, GramMethod method) {
   if (method == GramMethod::kProducts) return nullptr;
   const int d = shape.dim_in(), np = shape.numerator_terms(), nq = shape.denominator_terms();
-  const int dp = degree_for_terms(d, static_cast<std::size_t>(np));
-  const int dq = degree_for_terms(d, static_cast<std::size_t>(nq));
+  const int dp = rational::degree_for_terms(d, static_cast<std::size_t>(np));
+  const int dq = rational::degree_for_terms(d, static_cast<std::size_t>(nq));
   const int top = 2 * std::max(dp, dq);
-  const std::size_t big = terms_for_degree(d, top);
+  const std::size_t big = rational::terms_for_degree(d, top);
   std::size_t table = 1;
   for (int k = 0; k < d && table <= kMaxIndexTable; ++k) table *= static_cast<std::size_t>(top + 1);
   if (big > kMaxMomentTerms || table > kMaxIndexTable) return nullptr;
   auto m = std::make_unique<Moments>();
-  m->size = {static_cast<Eigen::Index>(terms_for_degree(d, 2 * dp)),
-             static_cast<Eigen::Index>(terms_for_degree(d, dp + dq)),
-             static_cast<Eigen::Index>(terms_for_degree(d, 2 * dq)), np, nq};
+  m->size = {static_cast<Eigen::Index>(rational::terms_for_degree(d, 2 * dp)),
+             static_cast<Eigen::Index>(rational::terms_for_degree(d, dp + dq)),
+             static_cast<Eigen::Index>(rational::terms_for_degree(d, 2 * dq)), np, nq};
   std::iota(m->moment_of.begin(), m->moment_of.end(), 0);
   std::stable_sort(m->moment_of.begin(), m->moment_of.end(),
                    [&](int x, int y) { return m->size[x] > m->size[y]; });
@@ -130,7 +130,7 @@ std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
   for (Eigen::Index k : m->size) cost += static_cast<std::size_t>(k);
   if (method == GramMethod::kAuto && 2 * cost >= products) return nullptr;
 
-  m->functions = BasisFunctions(shape.basis(), d, static_cast<int>(big));
+  m->functions = rational::BasisFunctions(shape.basis(), d, static_cast<int>(big));
   std::vector<int> index(table, -1);
   auto key = [&](const int* e) {
     std::size_t k = 0;
@@ -267,7 +267,7 @@ class NormalEquations::Rendezvous {
   std::exception_ptr failure_;
 };
 
-NormalEquations::NormalEquations(const RationalData& data, const RationalFunction& shape,
+NormalEquations::NormalEquations(const RationalData& data, const rational::RationalFunction& shape,
                                  int threads, GramMethod method)
     : data_(data),
       shape_(shape),
@@ -343,7 +343,7 @@ void NormalEquations::pass(const std::vector<Request*>& requests) {
   bool any_gram = false;
   for (const Request* r : requests) any_gram = any_gram || r->gram;
   // The moments' basis begins with the shape's terms, in the same order.
-  const BasisFunctions& functions =
+  const rational::BasisFunctions& functions =
       moments_ && any_gram ? moments_->functions : shape_.basis_functions();
   std::vector<Lane> lanes(kLanes);
   for (Lane& lane : lanes) lane.slots.resize(requests.size());
@@ -379,7 +379,7 @@ void NormalEquations::pass(const std::vector<Request*>& requests) {
 }
 
 void NormalEquations::evaluate_basis(Lane& lane, const Piece& piece,
-                                     const BasisFunctions& functions) const {
+                                     const rational::BasisFunctions& functions) const {
   const std::size_t d = static_cast<std::size_t>(shape_.dim_in());
   const std::size_t terms = static_cast<std::size_t>(functions.size());
   lane.t.resize(d * block_);
@@ -532,4 +532,4 @@ void NormalEquations::finish_moments(std::vector<Lane>& lanes, std::size_t slot,
   g(n, n) = rr;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

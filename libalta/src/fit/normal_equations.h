@@ -55,7 +55,7 @@
 #include "alta/fit/rational_data.h"
 #include "alta/rational/rational_function.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 enum class Linearization { kLinearized, kTrue };
 
@@ -83,7 +83,7 @@ class NormalEquations {
 
   // shape gives the basis, the sizes and the box; its coefficients are not
   // used. data and shape must outlive this.
-  NormalEquations(const RationalData& data, const RationalFunction& shape, int threads,
+  NormalEquations(const RationalData& data, const rational::RationalFunction& shape, int threads,
                   GramMethod method);
   ~NormalEquations();
 
@@ -121,7 +121,7 @@ class NormalEquations {
   void submit(Request& request);
   // The basis values of `functions` (term-major) at a piece's samples, into
   // the lane's buffers; a short piece is padded with t = 0.
-  void evaluate_basis(Lane& lane, const Piece& piece, const BasisFunctions& functions) const;
+  void evaluate_basis(Lane& lane, const Piece& piece, const rational::BasisFunctions& functions) const;
   // p and q at the piece's samples from the lane's basis values.
   void evaluate_parts(Lane& lane, const double* a, const double* b) const;
   void add_products(Lane& lane, const Piece& piece, const Request& request, std::size_t slot) const;
@@ -132,7 +132,7 @@ class NormalEquations {
   void finish_moments(std::vector<Lane>& lanes, std::size_t slot, Request& request) const;
 
   const RationalData& data_;
-  const RationalFunction& shape_;
+  const rational::RationalFunction& shape_;
   int threads_;
   int np_, nq_;
   std::vector<Piece> pieces_;
@@ -142,4 +142,4 @@ class NormalEquations {
   std::unique_ptr<Rendezvous> rendezvous_;  // during for_each_channel
 };
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -7,7 +7,7 @@
 #include "fit/qp_backends.h"
 #include "util/text.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 constexpr std::array<QpBackend, 4> kBackends = {QpBackend::kGoldfarbIdnani, QpBackend::kClp,
@@ -105,4 +105,4 @@ QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend) {
   throw UsageError("unknown QP solver");
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

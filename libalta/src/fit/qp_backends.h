@@ -3,11 +3,11 @@
 
 #include "alta/fit/qp.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp);
 QpSolution solve_qp_clp(const QuadraticProgram& qp);
 QpSolution solve_qp_cgal(const QuadraticProgram& qp);
 QpSolution solve_qp_ipopt(const QuadraticProgram& qp);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

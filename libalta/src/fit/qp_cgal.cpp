@@ -7,7 +7,7 @@
 
 #include "fit/qp_backends.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 // Every double is an exact Gmpzf: the solver works on the very problem it
@@ -78,4 +78,4 @@ QpSolution solve_qp_cgal(const QuadraticProgram& qp) {
   return s;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -7,7 +7,7 @@
 
 #include "fit/qp_backends.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 // CLP's feasibility and optimality tolerances, on rows of unit norm. Its
@@ -130,4 +130,4 @@ QpSolution solve_qp_clp(const QuadraticProgram& qp) {
   return s;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -18,7 +18,7 @@
 
 #include "fit/qp_backends.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -221,4 +221,4 @@ QpSolution solve_qp_goldfarb_idnani(const QuadraticProgram& qp) {
   return s;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -20,7 +20,7 @@
 #include "fit/qp_backends.h"
 #include "util/ipopt_session.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 using Ipopt::Index;
@@ -251,4 +251,4 @@ QpSolution solve_qp_ipopt(const QuadraticProgram& qp) {
   return s;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

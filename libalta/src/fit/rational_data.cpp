@@ -10,7 +10,7 @@
 #include "alta/stream/sink.h"
 #include "alta/stream/reader.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 std::string sample_name(std::size_t s) { return "sample " + std::to_string(s + 1); }
@@ -138,7 +138,7 @@ void RationalData::make_intervals(double dt, IntervalWidth width) {
   header_.confidence = stream::Confidence::kSymmetric;
 }
 
-RationalFunction function_for_data(const RationalData& data, Basis basis, int numerator_terms,
+rational::RationalFunction function_for_data(const RationalData& data, rational::Basis basis, int numerator_terms,
                                    int denominator_terms) {
   if (data.count() == 0) throw DataError("the data holds no sample to fit");
   std::vector<double> min = data.input_min(), max = data.input_max();
@@ -147,8 +147,8 @@ RationalFunction function_for_data(const RationalData& data, Basis basis, int nu
       min[k] -= 0.5;
       max[k] += 0.5;
     }
-  return RationalFunction(basis, data.dim_in(), data.channels(), numerator_terms,
+  return rational::RationalFunction(basis, data.dim_in(), data.channels(), numerator_terms,
                           denominator_terms, std::move(min), std::move(max));
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

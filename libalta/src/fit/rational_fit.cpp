@@ -9,7 +9,7 @@
 #include "alta/io/number_format.h"
 #include "util/text.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 struct Entry {
@@ -175,4 +175,4 @@ model::Model fit_rational(RationalData& data, const RationalFitOptions& options)
   return find(options.fitter)->fit(data, options);
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

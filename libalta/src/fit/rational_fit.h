@@ -25,7 +25,7 @@
 #include "alta/fit/least_squares.h"
 #include "alta/fit/rational_data.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 struct RationalFitOptions {
   std::string fitter = "rational-ls";
@@ -59,4 +59,4 @@ bool is_rational_fitter(const std::string& name);
 // Throws UsageError for bad options, DataError for data they cannot fit.
 model::Model fit_rational(RationalData& data, const RationalFitOptions& options);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -53,7 +53,7 @@ std::string lower_case(std::string s) {
 void validate_rational(const FitRequest& r) {
   for (const auto& [name, value] : {std::pair{"numerator_terms", r.numerator_terms},
                                     std::pair{"denominator_terms", r.denominator_terms}})
-    if (value) rational::check_terms(name, *value);
+    if (value) check_terms(name, *value);
   if (r.dt && r.dt_relative)
     throw UsageError("give " + field("dt") + " or " + field("dt_relative") + ", not both");
   for (const auto& [name, value] : {std::pair{"dt", r.dt}, std::pair{"dt_relative", r.dt_relative}})
@@ -82,11 +82,11 @@ void validate_rational(const FitRequest& r) {
 
 std::vector<std::string> known_fitters() {
   auto names = fitter_names();
-  for (auto& n : rational::rational_fitter_names()) names.push_back(std::move(n));
+  for (auto& n : rational_fitter_names()) names.push_back(std::move(n));
   return names;
 }
 
-bool FitRequest::rational() const { return rational::is_rational_fitter(fitter.value_or("ceres")); }
+bool FitRequest::rational() const { return is_rational_fitter(fitter.value_or("ceres")); }
 
 void FitRequest::validate() const {
   const bool is_rational = rational();
@@ -124,8 +124,8 @@ FitOptions analytic_options(const FitRequest& r) {
   return o;
 }
 
-rational::RationalFitOptions rational_options(const FitRequest& r) {
-  rational::RationalFitOptions o;
+RationalFitOptions rational_options(const FitRequest& r) {
+  RationalFitOptions o;
   o.fitter = lower_case(r.fitter.value_or(""));
   auto& ls = o.least_squares;
   ls.basis = rational::parse_basis(r.basis.value_or("chebyshev"));
@@ -139,7 +139,7 @@ rational::RationalFitOptions rational_options(const FitRequest& r) {
   ls.keep_denominator_sign = !r.allow_poles.value_or(false);
   if (r.dt_relative) {
     o.dt = *r.dt_relative;
-    o.width = rational::IntervalWidth::kRelative;
+    o.width = IntervalWidth::kRelative;
   } else if (r.dt) {
     o.dt = *r.dt;
   }

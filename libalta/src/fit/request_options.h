@@ -10,6 +10,6 @@ namespace alta::fit {
 // For an analytic request; max_theta in radians, no progress callback.
 FitOptions analytic_options(const FitRequest& request);
 // For a rational request; the fitter's name in lower case.
-rational::RationalFitOptions rational_options(const FitRequest& request);
+RationalFitOptions rational_options(const FitRequest& request);
 
 }  // namespace alta::fit

@@ -14,7 +14,7 @@
 #include "alta/error.h"
 #include "fit/interval_support.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -343,4 +343,4 @@ ParallelResult fit_vertical_segments_parallel(const RationalData& data,
   return result;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -38,10 +38,10 @@
 #include "alta/fit/rational_data.h"
 #include "alta/fit/vertical_segments.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 struct DcaOptions {
-  Basis basis = Basis::kChebyshev;
+  rational::Basis basis = rational::Basis::kChebyshev;
   int numerator_terms = 0;    // np >= 1
   int denominator_terms = 0;  // nq >= 1
   // q(u_i) >= denominator_floor keeps the denominator away from 0 at the
@@ -61,4 +61,4 @@ struct DcaOptions {
 // data has fewer samples than np + nq.
 IntervalFitResult fit_dca(const RationalData& data, const DcaOptions& options);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

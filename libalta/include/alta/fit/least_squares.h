@@ -52,7 +52,7 @@
 #include "alta/fit/rational_data.h"
 #include "alta/rational/rational_function.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 // How the passes over the data accumulate the normal equations: from the
 // products of every sample's basis values, (np + nq)^2 / 2 multiply-adds a
@@ -64,7 +64,7 @@ namespace alta::rational {
 enum class GramMethod { kAuto, kProducts, kMoments };
 
 struct LeastSquaresOptions {
-  Basis basis = Basis::kChebyshev;
+  rational::Basis basis = rational::Basis::kChebyshev;
   // Sizes of p and q: a number of terms, or (when the number of terms is 0)
   // a total degree, which means terms_for_degree(dim_in, degree) terms.
   int numerator_terms = 0;
@@ -135,7 +135,7 @@ struct LeastSquaresSummary {
 };
 
 struct LeastSquaresResult {
-  RationalFunction function;
+  rational::RationalFunction function;
   LeastSquaresSummary summary;
 };
 
@@ -151,7 +151,7 @@ LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquare
 // denominator is first normalized to b_0 = 1 (a channel whose b_0 is 0 is
 // refined from p = 0, q = 1). Throws DataError when function does not fit
 // the data's dimensions.
-LeastSquaresSummary refine_least_squares(RationalFunction& function, const RationalData& data,
+LeastSquaresSummary refine_least_squares(rational::RationalFunction& function, const RationalData& data,
                                          const LeastSquaresOptions& options);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -54,7 +54,7 @@
 #include <string>
 #include <string_view>
 
-namespace alta::rational {
+namespace alta::fit {
 
 enum class QpBackend { kGoldfarbIdnani, kClp, kCgal, kIpopt };
 
@@ -104,4 +104,4 @@ struct QpSolution {
 // process-wide lock.
 QpSolution solve_qp(const QuadraticProgram& qp, QpBackend backend);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

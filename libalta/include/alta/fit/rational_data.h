@@ -25,7 +25,7 @@
 #include "alta/stream/sink.h"
 #include "alta/stream/samples.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 // How a half-width makes an interval from a value y.
 enum class IntervalWidth {
@@ -94,7 +94,7 @@ class RationalData : private stream::SampleSink {
 // coordinate that does not vary (a slice at fixed phi_d) gets a box of
 // width 1 around its value, so that it is t = 0 at every sample. Throws
 // DataError when data holds no sample.
-RationalFunction function_for_data(const RationalData& data, Basis basis, int numerator_terms,
+rational::RationalFunction function_for_data(const RationalData& data, rational::Basis basis, int numerator_terms,
                                    int denominator_terms);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -66,10 +66,10 @@
 #include "alta/fit/rational_data.h"
 #include "alta/rational/rational_function.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 struct VerticalSegmentOptions {
-  Basis basis = Basis::kChebyshev;
+  rational::Basis basis = rational::Basis::kChebyshev;
   int numerator_terms = 0;    // np >= 1
   int denominator_terms = 0;  // nq >= 1
   // c of q(u_i) >= c at the samples in the program.
@@ -119,7 +119,7 @@ struct IntervalFitSummary {
 };
 
 struct IntervalFitResult {
-  RationalFunction function;
+  rational::RationalFunction function;
   IntervalFitSummary summary;
 };
 
@@ -149,7 +149,7 @@ struct SizeAttempt {
 struct ParallelResult {
   // The chosen function; when no size interpolates, the one of the largest
   // N tried with the fewest violated intervals (then least L2).
-  RationalFunction function;
+  rational::RationalFunction function;
   IntervalFitSummary summary;         // fitter "rational-parallel"
   std::vector<SizeAttempt> attempts;  // by N, then np
 };
@@ -158,4 +158,4 @@ struct ParallelResult {
 ParallelResult fit_vertical_segments_parallel(const RationalData& data,
                                               const ParallelOptions& options);
 
-}  // namespace alta::rational
+}  // namespace alta::fit
