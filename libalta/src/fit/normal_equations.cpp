@@ -1,11 +1,10 @@
 #include "fit/normal_equations.h"
 
+#include "fit/channel_rendezvous.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 #include <numeric>
 #include <thread>
 #include <utility>
@@ -193,80 +192,6 @@ struct NormalEquations::Lane {
   std::vector<Sums> slots;  // one per request
 };
 
-// What a channel asks of a pass, and what the pass gives back.
-struct NormalEquations::Request {
-  bool gram = false;  // else the cost alone
-  int channel = 0;
-  const double* a = nullptr;
-  const double* b = nullptr;
-  Linearization kind = Linearization::kTrue;
-  Eigen::MatrixXd* g = nullptr;
-  PointCost cost;
-};
-
-// The channels' meeting point: requests wait until every channel still
-// fitting has made one, and the last to arrive runs the pass for all.
-// Between passes at most `threads` channels compute (their solves).
-class NormalEquations::Rendezvous {
- public:
-  Rendezvous(int channels, int threads) : active_(channels), threads_(threads) {}
-
-  void start() {
-    std::unique_lock lock(mutex_);
-    take_turn(lock);
-  }
-
-  void submit(NormalEquations& equations, Request& request) {
-    std::unique_lock lock(mutex_);
-    pending_.push_back(&request);
-    --computing_;
-    if (static_cast<int>(pending_.size()) == active_) {
-      run(equations);
-    } else {
-      cv_.notify_all();  // a turn to compute is free
-      const std::uint64_t round = round_;
-      cv_.wait(lock, [&] { return round_ != round; });
-    }
-    take_turn(lock);  // leave() gives it back, however the channel ends
-    if (failure_) std::rethrow_exception(failure_);
-  }
-
-  void leave(NormalEquations& equations) {
-    std::unique_lock lock(mutex_);
-    --active_;
-    --computing_;
-    if (!pending_.empty() && static_cast<int>(pending_.size()) == active_) run(equations);
-    else cv_.notify_all();
-  }
-
- private:
-  void take_turn(std::unique_lock<std::mutex>& lock) {
-    cv_.wait(lock, [&] { return computing_ < threads_; });
-    ++computing_;
-  }
-  // With the lock held: every other channel is waiting.
-  void run(NormalEquations& equations) {
-    std::vector<Request*> batch;
-    std::swap(batch, pending_);
-    std::sort(batch.begin(), batch.end(),
-              [](const Request* x, const Request* y) { return x->channel < y->channel; });
-    try {
-      equations.pass(batch);
-    } catch (...) {
-      failure_ = std::current_exception();
-    }
-    ++round_;
-    cv_.notify_all();
-  }
-
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<Request*> pending_;
-  int active_, threads_, computing_ = 0;
-  std::uint64_t round_ = 0;
-  std::exception_ptr failure_;
-};
-
 NormalEquations::NormalEquations(const RationalData& data, const rational::RationalFunction& shape,
                                  int threads, GramMethod method)
     : data_(data),
@@ -283,37 +208,8 @@ NormalEquations::NormalEquations(const RationalData& data, const rational::Ratio
   }
 }
 
+// Here, where Moments is complete (and Rendezvous, from channel_rendezvous.h).
 NormalEquations::~NormalEquations() = default;
-
-void NormalEquations::for_each_channel(int channels, const std::function<void(int)>& fit) {
-  if (channels <= 1) {
-    for (int c = 0; c < channels; ++c) fit(c);
-    return;
-  }
-  rendezvous_ = std::make_unique<Rendezvous>(channels, threads_);
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(channels));
-  {
-    std::vector<std::jthread> pool;
-    for (int c = 0; c < channels; ++c)
-      pool.emplace_back([&, c] {
-        rendezvous_->start();
-        try {
-          fit(c);
-        } catch (...) {
-          errors[static_cast<std::size_t>(c)] = std::current_exception();
-        }
-        rendezvous_->leave(*this);
-      });
-  }
-  rendezvous_.reset();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
-void NormalEquations::submit(Request& request) {
-  if (rendezvous_) rendezvous_->submit(*this, request);
-  else pass({&request});
-}
 
 bool NormalEquations::gram(int channel, const double* a, const double* b, Linearization kind,
                            Eigen::MatrixXd& g, PointCost& cost) {
