@@ -9,41 +9,22 @@
 // Four backends solve it:
 //
 //  - kGoldfarbIdnani, Goldfarb and Idnani's dual active-set method, dense,
-//    in double precision, on Eigen: strictly convex QPs only (H positive
-//    definite). It adds violated constraints one by one from the
-//    unconstrained minimum, so that the few rows a program really needs are
-//    all it ever factors, and it proves infeasibility as it goes. The
-//    interval fitters' default for their QPs.
+//    in double precision: strictly convex QPs only (H positive definite).
+//    It factors only the constraints a program really needs and proves
+//    infeasibility as it goes. The interval fitters' default for their QPs.
 //  - kClp, COIN-OR CLP in double precision: its primal simplex for linear
-//    programs (rational-dca's default), its quadratic primal simplex for
-//    QPs, after a primal simplex phase that finds a feasible basis. Rows are
-//    scaled to unit norm and its tolerances set to 1e-9. Its QPs are not
-//    reliable on the interval fitters' programs: on Kirby2 (np = nq = 4,
-//    --dt 0.1) it calls feasible programs infeasible, and so does its dual
-//    simplex on their constraints alone; kept for linear programs and for
-//    comparison, not recommended for QPs.
-//  - kCgal, CGAL's QP solver over exact floating-point numbers (CGAL::Gmpzf):
-//    the doubles of the problem are taken as exact rationals, so the answer
-//    is the problem's true optimum (rounded to double only at the end) and
-//    infeasibility is a proof, not a tolerance. It is the reference, as
-//    Pacanowski et al. used it; exact arithmetic at every pivot makes it
+//    programs (rational-dca's default) and its quadratic simplex for QPs,
+//    which is not reliable on the interval fitters' programs (it may call
+//    feasible ones infeasible): meant for linear programs and comparison.
+//  - kCgal, CGAL's QP solver over exact floating-point numbers: the
+//    problem's doubles taken as exact rationals, so the answer is its true
+//    optimum and infeasibility a proof, not a tolerance. The reference;
 //    slower as programs grow.
 //  - kIpopt, COIN-OR Ipopt's primal-dual interior-point method in double
-//    precision (Debian 12: Ipopt 3.11.9, MUMPS as its linear solver), with
-//    H and A as its exact, constant Hessian and Jacobian, tolerance 1e-10
-//    and the bounds as given (not relaxed). QPs and linear programs. On
-//    the interval fitters' programs (Kirby2, 10,000 MERL-like samples) it
-//    finds what Goldfarb-Idnani and CGAL find: the same rounds, the
-//    coefficients to 1e-8, the same sizes infeasible (found so by its
-//    restoration phase), rational-dca's minimax. But it is 170 to 570
-//    times slower than Goldfarb-Idnani on the QPs and 2 to 47 times
-//    slower than CLP on the LPs. Two variables and three rows take it 4 to
-//    8 ms (7 iterations), mostly bookkeeping (timers, allocations, MUMPS'
-//    set-up and tear-down), and each of its 20 to 40 iterations on the
-//    fitters' programs factors a system of every row, where the active-set
-//    method factors the few active ones. Its solves take turns through one
-//    lock: MUMPS is not thread-safe, and Ipopt locks it itself only since
-//    3.14.
+//    precision, for QPs and linear programs: it finds what Goldfarb-Idnani
+//    and CGAL find, far more slowly.
+//
+// tests/bench/README.md has how they were measured against each other.
 //
 // Infeasible problems are a status, not an exception: the interval fitters
 // read them as "no function of these sizes", a result.
