@@ -39,5 +39,7 @@ int main(int argc, char** argv) {
   alta::cli::Tool tool("alta-clip", "Keep the samples inside a box of inputs and values");
   Options options;
   add_options(tool.app(), options);
+  // ClipOptions' fields, as its messages name them.
+  tool.set_field_names({{"min", "--min"}, {"max", "--max"}, {"ymin", "--ymin"}, {"ymax", "--ymax"}});
   return tool.run(argc, argv, [&] { run(tool, options); });
 }

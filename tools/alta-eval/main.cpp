@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
       ->type_name("N,...");
   tool.app().add_option("--min", options.min, "Grid's first point")->type_name("X,...");
   tool.app().add_option("--max", options.max, "Grid's last point")->type_name("X,...");
+  // GridSpec's fields, as its messages name them.
+  tool.set_field_names({{"resolution", "--resolution"}, {"min", "--min"}, {"max", "--max"}});
   return tool.run(argc, argv, [&] {
     const auto model = alta::model::read_model(options.model_path);
     alta::filter::ModelEvaluator eval(model, tool.output());

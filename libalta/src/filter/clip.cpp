@@ -12,10 +12,10 @@ using stream::SampleView;
 
 namespace {
 
-void check_length(const std::vector<double>& bound, int dim, const char* option,
-                  const char* what) {
+// name: the ClipOptions field that holds bound.
+void check_length(const std::vector<double>& bound, int dim, const char* name, const char* what) {
   if (!bound.empty() && bound.size() != static_cast<std::size_t>(dim))
-    throw UsageError(std::string(option) + " has " + std::to_string(bound.size()) +
+    throw UsageError(field(name) + " has " + std::to_string(bound.size()) +
                      " values, but the data has " + std::to_string(dim) + " " + what);
 }
 
@@ -31,10 +31,10 @@ bool inside(const double* x, std::size_t n, const std::vector<double>& lo,
 }  // namespace
 
 void ClipFilter::begin(const Header& header) {
-  check_length(options_.min, header.dim_in, "--min", "input dimensions");
-  check_length(options_.max, header.dim_in, "--max", "input dimensions");
-  check_length(options_.ymin, header.dim_out, "--ymin", "value channels");
-  check_length(options_.ymax, header.dim_out, "--ymax", "value channels");
+  check_length(options_.min, header.dim_in, "min", "input dimensions");
+  check_length(options_.max, header.dim_in, "max", "input dimensions");
+  check_length(options_.ymin, header.dim_out, "ymin", "value channels");
+  check_length(options_.ymax, header.dim_out, "ymax", "value channels");
   block_.reset(header.dim_in, header.dim_out, header.has_bounds());
   block_.reserve(kChunkSamples);
   Header out = header;

@@ -18,7 +18,8 @@ void GridSpec::validate() const {
     throw UsageError("a grid needs a directional parametrization");
   if (resolution.size() != dim || min.size() != dim || max.size() != dim)
     throw UsageError("the grid in " + std::string(param::name(parametrization)) + " needs " +
-                     std::to_string(dim) + " values in each of --resolution, --min and --max");
+                     std::to_string(dim) + " values in each of " + field("resolution") + ", " +
+                     field("min") + " and " + field("max"));
   for (int r : resolution)
     if (r < 1) throw UsageError("a grid resolution must be at least 1");
 }

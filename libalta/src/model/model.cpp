@@ -53,7 +53,7 @@ void label(std::vector<Term>& terms) {
 }  // namespace
 
 Model Model::parse(const std::string& expression, int channels) {
-  if (util::trim(expression).empty()) throw UsageError("the model is empty; try --model 'lambert + beckmann'");
+  if (util::trim(expression).empty()) throw UsageError("the model is empty; try " + field("model") + " 'lambert + beckmann'");
   std::vector<Term> terms;
   for (const std::string& term_text : split(expression, '+')) {
     if (term_text.empty())
