@@ -1,11 +1,7 @@
 #include "alta/fit/fit_data.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include "alta/error.h"
 #include "alta/stream/sink.h"
@@ -19,44 +15,24 @@ void FitData::begin(const stream::Header& header) {
                     "directions; " +
                     field("fitter") + " rational-ls fits any coordinates");
   header_ = header;
-  count_ = 0;
-  directions_.clear();
-  values_.clear();
-}
-
-void FitData::BlockFree::operator()(double* p) const { std::free(p); }
-
-FitData::Block FitData::new_block(std::size_t doubles) {
-  // Whole 2 MiB pages, aligned to them, so that the kernel may back them
-  // with huge pages (transparent huge pages in "madvise" mode); where it
-  // does not, the memory is ordinary.
-  constexpr std::size_t kHugePage = std::size_t{2} << 20;
-  const std::size_t bytes = (doubles * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
-  void* p = std::aligned_alloc(kHugePage, bytes);
-  if (!p) throw std::bad_alloc();
-  ::madvise(p, bytes, MADV_HUGEPAGE);
-  return Block(static_cast<double*>(p));
+  samples_.reset(6, header.dim_out, false);
 }
 
 void FitData::append(const stream::SampleView& v) {
   const std::size_t channels = static_cast<std::size_t>(v.dim_out);
   std::size_t done = 0;
   while (done < v.count) {
-    const std::size_t at = count_ % stream::kChunkSamples;
-    if (at == 0) {
-      directions_.push_back(new_block(6 * stream::kChunkSamples));
-      values_.push_back(new_block(channels * stream::kChunkSamples));
-    }
-    const std::size_t n = std::min(stream::kChunkSamples - at, v.count - done);
+    const std::size_t first = samples_.count();
+    const SampleBlocks::Slice to = samples_.extend(v.count - done);
+    const std::size_t n = to.count;
     const double* y = v.values.data() + done * channels;
     for (std::size_t i = 0; i < n * channels; ++i)
       if (!std::isfinite(y[i]))
-        throw DataError("sample " + std::to_string(count_ + i / channels + 1) +
+        throw DataError("sample " + std::to_string(first + i / channels + 1) +
                         " has a value that is not finite; clip or fix the data before fitting");
     param::to_cartesian(header_.parametrization, v.inputs.data() + done * v.dim_in, n,
-                        directions_.back().get() + 6 * at);
-    std::copy(y, y + n * channels, values_.back().get() + channels * at);
-    count_ += n;
+                        to.inputs);
+    std::copy(y, y + n * channels, to.values);
     done += n;
   }
 }

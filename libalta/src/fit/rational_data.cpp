@@ -28,70 +28,57 @@ void RationalData::begin(const stream::Header& header) {
     throw DataError("the data has no input coordinate: a rational function needs at least one");
   if (header.dim_out < 1) throw DataError("the data has no value to fit");
   header_ = header;
-  count_ = 0;
-  has_intervals_ = header.has_bounds();
-  inputs_.clear();
-  values_.clear();
-  lower_.clear();
-  upper_.clear();
+  samples_.reset(header.dim_in, header.dim_out, header.has_bounds());
   input_min_.assign(static_cast<std::size_t>(header.dim_in),
                     std::numeric_limits<double>::infinity());
   input_max_.assign(input_min_.size(), -std::numeric_limits<double>::infinity());
 }
 
 void RationalData::append(const stream::SampleView& v) {
-  if (v.dim_in != dim_in() || v.dim_out != channels() || v.has_bounds() != has_intervals_)
+  if (v.dim_in != dim_in() || v.dim_out != channels() || v.has_bounds() != has_intervals())
     throw DataError("a chunk's dimensions disagree with its dataset's header");
   const std::size_t din = static_cast<std::size_t>(dim_in());
   const std::size_t dout = static_cast<std::size_t>(channels());
   std::size_t done = 0;
   while (done < v.count) {
-    if (count_ % stream::kChunkSamples == 0) {
-      inputs_.emplace_back().reserve(din * stream::kChunkSamples);
-      values_.emplace_back().reserve(dout * stream::kChunkSamples);
-      if (has_intervals_) {
-        lower_.emplace_back().reserve(dout * stream::kChunkSamples);
-        upper_.emplace_back().reserve(dout * stream::kChunkSamples);
-      }
-    }
-    const std::size_t room = stream::kChunkSamples - count_ % stream::kChunkSamples;
-    const std::size_t n = std::min(room, v.count - done);
+    const std::size_t first = samples_.count();
+    const SampleBlocks::Slice to = samples_.extend(v.count - done);
+    const std::size_t n = to.count;
     const double* in = v.inputs.data() + done * din;
     const double* y = v.values.data() + done * dout;
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = 0; k < din; ++k) {
         const double x = in[i * din + k];
         if (!std::isfinite(x))
-          throw DataError(sample_name(count_ + i) + " has coordinate " + std::to_string(k + 1) +
+          throw DataError(sample_name(first + i) + " has coordinate " + std::to_string(k + 1) +
                           " = " + number(x) + ", which is not finite; clip or fix the data");
         input_min_[k] = std::min(input_min_[k], x);
         input_max_[k] = std::max(input_max_[k], x);
       }
       for (std::size_t c = 0; c < dout; ++c)
         if (!std::isfinite(y[i * dout + c]))
-          throw DataError(sample_name(count_ + i) + " has value " + number(y[i * dout + c]) +
+          throw DataError(sample_name(first + i) + " has value " + number(y[i * dout + c]) +
                           " in channel " + std::to_string(c + 1) +
                           ", which is not finite; clip or fix the data before fitting");
     }
-    inputs_.back().insert(inputs_.back().end(), in, in + n * din);
-    values_.back().insert(values_.back().end(), y, y + n * dout);
-    if (has_intervals_) {
+    std::copy(in, in + n * din, to.inputs);
+    std::copy(y, y + n * dout, to.values);
+    if (has_intervals()) {
       const double* lo = v.lower.data() + done * dout;
       const double* up = v.upper.data() + done * dout;
       for (std::size_t i = 0; i < n * dout; ++i) {
         if (std::isfinite(lo[i]) && std::isfinite(up[i]) && lo[i] <= up[i]) continue;
         const std::string where =
-            sample_name(count_ + i / dout) + ", channel " + std::to_string(i % dout + 1);
+            sample_name(first + i / dout) + ", channel " + std::to_string(i % dout + 1);
         if (!std::isfinite(lo[i]) || !std::isfinite(up[i]))
           throw DataError(where + " has an interval bound that is not finite [" + number(lo[i]) +
                           ", " + number(up[i]) + "]");
         throw DataError(where + " has a lower bound " + number(lo[i]) +
                         " above its upper bound " + number(up[i]) + "; swap or fix the bounds");
       }
-      lower_.back().insert(lower_.back().end(), lo, lo + n * dout);
-      upper_.back().insert(upper_.back().end(), up, up + n * dout);
+      std::copy(lo, lo + n * dout, to.lower);
+      std::copy(up, up + n * dout, to.upper);
     }
-    count_ += n;
     done += n;
   }
 }
@@ -104,37 +91,22 @@ RationalData RationalData::from_samples(const stream::Header& header, const stre
   return d;
 }
 
-stream::SampleView RationalData::block(std::size_t b) const {
-  stream::SampleView v;
-  v.dim_in = dim_in();
-  v.dim_out = channels();
-  v.count = values_[b].size() / static_cast<std::size_t>(channels());
-  v.inputs = inputs_[b];
-  v.values = values_[b];
-  if (has_intervals_) {
-    v.lower = lower_[b];
-    v.upper = upper_[b];
-  }
-  return v;
-}
-
 void RationalData::make_intervals(double dt, IntervalWidth width) {
   if (!std::isfinite(dt) || dt < 0)
     throw UsageError(field(width == IntervalWidth::kAbsolute ? "dt" : "dt_relative") +
                      " must be a finite number at least 0, not " + number(dt));
-  lower_.resize(values_.size());
-  upper_.resize(values_.size());
-  for (std::size_t b = 0; b < values_.size(); ++b) {
-    const auto& y = values_[b];
-    lower_[b].resize(y.size());
-    upper_[b].resize(y.size());
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      const double h = width == IntervalWidth::kAbsolute ? dt : dt * std::abs(y[i]);
-      lower_[b][i] = y[i] - h;
-      upper_[b][i] = y[i] + h;
+  samples_.add_bounds();
+  for (std::size_t b = 0; b < samples_.block_count(); ++b) {
+    const stream::SampleView v = samples_.block(b);
+    double* lower = samples_.lower_of_block(b);
+    double* upper = samples_.upper_of_block(b);
+    for (std::size_t i = 0; i < v.values.size(); ++i) {
+      const double y = v.values[i];
+      const double h = width == IntervalWidth::kAbsolute ? dt : dt * std::abs(y);
+      lower[i] = y - h;
+      upper[i] = y + h;
     }
   }
-  has_intervals_ = true;
   header_.confidence = stream::Confidence::kSymmetric;
 }
 

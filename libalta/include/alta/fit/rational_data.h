@@ -3,8 +3,8 @@
 //
 // A rational function is a polynomial ratio in the data's own coordinates,
 // whatever they mean (any parametrization, UNKNOWN_INPUT included), so
-// nothing is converted: the samples are copied once, in blocks of
-// stream::kChunkSamples as they arrive from the stream, with the box the
+// nothing is converted: the samples are copied once into SampleBlocks
+// (sample_blocks.h), the store FitData keeps too, with the box the
 // coordinates span. Intervals (ALTA's vertical segments) are what the
 // interval fitters bound the function by; they come from the stream when
 // its header says it carries them, or are made from the values with a
@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "alta/fit/sample_blocks.h"
 #include "alta/rational/basis.h"
 #include "alta/rational/rational_function.h"
 #include "alta/stream/header.h"
@@ -47,16 +48,16 @@ class RationalData : private stream::SampleSink {
                                    const stream::SampleBlock& samples);
 
   const stream::Header& header() const { return header_; }
-  std::size_t count() const { return count_; }
+  std::size_t count() const { return samples_.count(); }
   int dim_in() const { return header_.dim_in; }
   int channels() const { return header_.dim_out; }
 
-  const double* input(std::size_t s) const { return at(inputs_, dim_in(), s); }
-  const double* value(std::size_t s) const { return at(values_, channels(), s); }
+  const double* input(std::size_t s) const { return samples_.input(s); }
+  const double* value(std::size_t s) const { return samples_.value(s); }
   // Intervals, when the data has them: channels() bounds per sample.
-  bool has_intervals() const { return has_intervals_; }
-  const double* lower(std::size_t s) const { return at(lower_, channels(), s); }
-  const double* upper(std::size_t s) const { return at(upper_, channels(), s); }
+  bool has_intervals() const { return samples_.has_bounds(); }
+  const double* lower(std::size_t s) const { return samples_.lower(s); }
+  const double* upper(std::size_t s) const { return samples_.upper(s); }
 
   // The box the coordinates span: per coordinate, the least and greatest
   // value over all samples (empty without samples).
@@ -65,8 +66,8 @@ class RationalData : private stream::SampleSink {
 
   // Contiguous runs of samples, for loops that want whole arrays: block b
   // holds samples [b * kChunkSamples, ...), at most kChunkSamples of them.
-  std::size_t block_count() const { return inputs_.size(); }
-  stream::SampleView block(std::size_t b) const;
+  std::size_t block_count() const { return samples_.block_count(); }
+  stream::SampleView block(std::size_t b) const { return samples_.block(b); }
 
   // Gives every sample the interval of half-width dt around each value,
   // replacing any intervals the data had. Throws UsageError unless dt is
@@ -74,19 +75,12 @@ class RationalData : private stream::SampleSink {
   void make_intervals(double dt, IntervalWidth width);
 
  private:
-  static const double* at(const std::vector<std::vector<double>>& blocks, int width,
-                          std::size_t s) {
-    return blocks[s / stream::kChunkSamples].data() +
-           static_cast<std::size_t>(width) * (s % stream::kChunkSamples);
-  }
   void begin(const stream::Header& header) override;
   void append(const stream::SampleView& samples) override;
   void finish() override {}
 
   stream::Header header_;
-  std::size_t count_ = 0;
-  bool has_intervals_ = false;
-  std::vector<std::vector<double>> inputs_, values_, lower_, upper_;
+  SampleBlocks samples_;
   std::vector<double> input_min_, input_max_;
 };
 
