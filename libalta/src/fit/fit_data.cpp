@@ -4,16 +4,17 @@
 #include <cmath>
 
 #include "alta/error.h"
-#include "alta/stream/sink.h"
 #include "alta/param/parametrization.h"
+#include "alta/stream/sink.h"
 
 namespace alta::fit {
 
 void FitData::begin(const stream::Header& header) {
   if (!param::is_directional(header.parametrization))
-    throw DataError("the data's parametrization is UNKNOWN_INPUT: analytic models need "
-                    "directions; " +
-                    field("fitter") + " rational-ls fits any coordinates");
+    throw DataError(
+        "the data's parametrization is UNKNOWN_INPUT: analytic models need "
+        "directions; " +
+        field("fitter") + " rational-ls fits any coordinates");
   header_ = header;
   samples_.reset(6, header.dim_out, false);
 }
@@ -30,8 +31,7 @@ void FitData::append(const stream::SampleView& v) {
       if (!std::isfinite(y[i]))
         throw DataError("sample " + std::to_string(first + i / channels + 1) +
                         " has a value that is not finite; clip or fix the data before fitting");
-    param::to_cartesian(header_.parametrization, v.inputs.data() + done * v.dim_in, n,
-                        to.inputs);
+    param::to_cartesian(header_.parametrization, v.inputs.data() + done * v.dim_in, n, to.inputs);
     std::copy(y, y + n * channels, to.values);
     done += n;
   }

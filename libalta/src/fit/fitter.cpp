@@ -59,10 +59,14 @@ void random_start(const std::vector<double>& x0, const std::vector<double>& lowe
 
 std::string name(Metric m) {
   switch (m) {
-    case Metric::kL2: return "l2";
-    case Metric::kRelative: return "relative";
-    case Metric::kLog: return "log";
-    case Metric::kCosine: return "cosine";
+    case Metric::kL2:
+      return "l2";
+    case Metric::kRelative:
+      return "relative";
+    case Metric::kLog:
+      return "log";
+    case Metric::kCosine:
+      return "cosine";
   }
   return "l2";
 }
@@ -90,8 +94,8 @@ void FitOptions::validate() const {
   if (const FitterEntry* f = find_fitter(fitter); f->has_algorithms)
     check_nlopt_algorithm(algorithm);
   else if (!algorithm.empty())
-    throw UsageError("the " + std::string(f->name) + " fitter has no " + field("algorithm") +
-                     " " + in_quotes(algorithm) + "; " + field("algorithm") + " is for " +
+    throw UsageError("the " + std::string(f->name) + " fitter has no " + field("algorithm") + " " +
+                     in_quotes(algorithm) + "; " + field("algorithm") + " is for " +
                      field("fitter") + " nlopt");
   if (multistart < 1) throw UsageError(field("multistart") + " must be at least 1");
   if (max_iterations < 1) throw UsageError(field("max_iterations") + " must be at least 1");

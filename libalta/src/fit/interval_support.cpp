@@ -1,10 +1,10 @@
 #include "fit/interval_support.h"
 
-#include "alta/error.h"
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include "alta/error.h"
 
 namespace alta::fit {
 

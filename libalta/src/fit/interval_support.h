@@ -7,8 +7,8 @@
 #include <cstddef>
 
 #include "alta/fit/rational_data.h"
-#include "alta/rational/rational_function.h"
 #include "alta/fit/vertical_segments.h"
+#include "alta/rational/rational_function.h"
 
 namespace alta::fit {
 

@@ -2,11 +2,11 @@
 
 #include <Eigen/Dense>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
-#include <optional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -66,17 +66,20 @@ Eigen::VectorXd solve_linearized(const Eigen::MatrixXd& g) {
 // Channel c's unknowns and the coefficients they make.
 struct Point {
   std::vector<double> a, b;  // b[0] = 1
-  Point(int np, int nq) : a(static_cast<std::size_t>(np), 0.0), b(static_cast<std::size_t>(nq), 0.0) {
+  Point(int np, int nq)
+      : a(static_cast<std::size_t>(np), 0.0), b(static_cast<std::size_t>(nq), 0.0) {
     b[0] = 1;
   }
   void set(const Eigen::VectorXd& x) {
     for (std::size_t i = 0; i < a.size(); ++i) a[i] = x[static_cast<Eigen::Index>(i)];
-    for (std::size_t j = 1; j < b.size(); ++j) b[j] = x[static_cast<Eigen::Index>(a.size() + j - 1)];
+    for (std::size_t j = 1; j < b.size(); ++j)
+      b[j] = x[static_cast<Eigen::Index>(a.size() + j - 1)];
   }
   Eigen::VectorXd unknowns() const {
     Eigen::VectorXd x(static_cast<Eigen::Index>(a.size() + b.size() - 1));
     for (std::size_t i = 0; i < a.size(); ++i) x[static_cast<Eigen::Index>(i)] = a[i];
-    for (std::size_t j = 1; j < b.size(); ++j) x[static_cast<Eigen::Index>(a.size() + j - 1)] = b[j];
+    for (std::size_t j = 1; j < b.size(); ++j)
+      x[static_cast<Eigen::Index>(a.size() + j - 1)] = b[j];
     return x;
   }
 };
@@ -213,8 +216,8 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
         c = equations.cost(channel, trial.a.data(), trial.b.data());
     }
     if (std::getenv("ALTA_RATIONAL_TRACE"))
-      std::fprintf(stderr, "lm %d: cost %.12g trial %.12g mu %.3g predicted %.3g%s\n", it,
-                   cost.sum, c.sum, mu, predicted, with_gram ? " (with gram)" : "");
+      std::fprintf(stderr, "lm %d: cost %.12g trial %.12g mu %.3g predicted %.3g%s\n", it, cost.sum,
+                   c.sum, mu, predicted, with_gram ? " (with gram)" : "");
     const bool adds_poles = keep_sign && finite && c.sign_changes() > cost.sign_changes();
     last_accepted = finite && c.finite() && c.sum < cost.sum && !adds_poles;
     if (!last_accepted) {
@@ -238,11 +241,10 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
     if (one_sign && c.sign_changes() == 0) one_sign->offer(point, cost);
     if (c.sum == 0 || decrease <= options.tolerance || small_step) {
       out.converged = true;
-      out.termination = c.sum == 0 ? "exact fit"
-                        : small_step
-                            ? "the step changed the coefficients by less than the tolerance"
-                            : "the cost decreased by less than the tolerance (" +
-                                  format(decrease) + ")";
+      out.termination =
+          c.sum == 0   ? "exact fit"
+          : small_step ? "the step changed the coefficients by less than the tolerance"
+                       : "the cost decreased by less than the tolerance (" + format(decrease) + ")";
       return;
     }
     if (with_gram) {
@@ -254,8 +256,8 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
     }
     take_gram();
   }
-  out.termination = "maximum number of iterations (" + std::to_string(options.max_iterations) +
-                    ") reached";
+  out.termination =
+      "maximum number of iterations (" + std::to_string(options.max_iterations) + ") reached";
 }
 
 void check_shapes(const rational::RationalFunction& f, const RationalData& data) {
@@ -304,8 +306,8 @@ void measure(const rational::RationalFunction& f, const RationalData& data, int 
           part.rss += e * e;
           part.linf = std::isnan(e) ? e : std::max(part.linf, std::abs(e));
           if (v.has_bounds()) {
-            const std::size_t k = i * static_cast<std::size_t>(f.channels()) +
-                                  static_cast<std::size_t>(c);
+            const std::size_t k =
+                i * static_cast<std::size_t>(f.channels()) + static_cast<std::size_t>(c);
             if (out[static_cast<std::size_t>(c)] >= v.lower[k] &&
                 out[static_cast<std::size_t>(c)] <= v.upper[k])
               ++part.within;
@@ -388,7 +390,8 @@ ChannelOutcome fit_channel(NormalEquations& equations, const rational::RationalF
     out.converged = again.converged;
     out.termination =
         "the first refinement ended with poles among the samples; refined again keeping q's "
-        "sign at the samples: " + again.termination;
+        "sign at the samples: " +
+        again.termination;
   }
   return out;
 }
@@ -467,14 +470,14 @@ void LeastSquaresOptions::validate() const {
 
 int LeastSquaresOptions::numerator_count(int dim_in) const {
   if (numerator_terms > 0) return numerator_terms;
-  return static_cast<int>(std::min<std::size_t>(rational::terms_for_degree(dim_in, numerator_degree),
-                                                kMaxTerms + 1));
+  return static_cast<int>(
+      std::min<std::size_t>(rational::terms_for_degree(dim_in, numerator_degree), kMaxTerms + 1));
 }
 
 int LeastSquaresOptions::denominator_count(int dim_in) const {
   if (denominator_terms > 0) return denominator_terms;
-  return static_cast<int>(std::min<std::size_t>(rational::terms_for_degree(dim_in, denominator_degree),
-                                                kMaxTerms + 1));
+  return static_cast<int>(
+      std::min<std::size_t>(rational::terms_for_degree(dim_in, denominator_degree), kMaxTerms + 1));
 }
 
 LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquaresOptions& options) {
@@ -490,14 +493,16 @@ LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquare
   } else {
     const std::vector<double> lo(static_cast<std::size_t>(data.dim_in()), -1.0),
         hi(static_cast<std::size_t>(data.dim_in()), 1.0);
-    r.function = rational::RationalFunction(options.basis, data.dim_in(), data.channels(), np, nq, lo, hi);
+    r.function =
+        rational::RationalFunction(options.basis, data.dim_in(), data.channels(), np, nq, lo, hi);
   }
   check_shapes(r.function, data);
   r.summary = run(r.function, data, options, true);
   return r;
 }
 
-LeastSquaresSummary refine_least_squares(rational::RationalFunction& function, const RationalData& data,
+LeastSquaresSummary refine_least_squares(rational::RationalFunction& function,
+                                         const RationalData& data,
                                          const LeastSquaresOptions& options) {
   if (options.max_iterations < 0) throw UsageError(field("max_iterations") + " must be at least 0");
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))

@@ -182,12 +182,12 @@ model::FitSummary fit_with_nlopt(model::Model& model, const FitData& data,
       if (!std::isfinite(problem.lower()[i]) || !std::isfinite(problem.upper()[i])) {
         std::string name = problem.parameter_name(i);
         const std::string parameter = name.substr(0, name.find('['));
-        throw UsageError("nlopt algorithm " + algorithm_name +
-                         " searches within finite bounds, but " + in_quotes(name) + " lies in [" +
-                         io::format_double(problem.lower()[i]) + ", " +
-                         io::format_double(problem.upper()[i]) + "]: fix it (" + field("fix") + " " + parameter +
-                         "), use a model whose parameters are bounded, or a local algorithm "
-                         "(LD_LBFGS, LN_BOBYQA)");
+        throw UsageError(
+            "nlopt algorithm " + algorithm_name + " searches within finite bounds, but " +
+            in_quotes(name) + " lies in [" + io::format_double(problem.lower()[i]) + ", " +
+            io::format_double(problem.upper()[i]) + "]: fix it (" + field("fix") + " " + parameter +
+            "), use a model whose parameters are bounded, or a local algorithm "
+            "(LD_LBFGS, LN_BOBYQA)");
       }
 
   std::vector<double> x = problem.start();
@@ -197,8 +197,12 @@ model::FitSummary fit_with_nlopt(model::Model& model, const FitData& data,
   s.samples = problem.samples();
   if (!problem.cost(x.data(), options.threads, &s.initial_cost)) s.initial_cost = HUGE_VAL;
 
-  Objective o{&problem, options.threads, problem.jacobi_scale(x.data(), options.threads), 0,
-              std::vector<double>(x.size()), &options.progress};
+  Objective o{&problem,
+              options.threads,
+              problem.jacobi_scale(x.data(), options.threads),
+              0,
+              std::vector<double>(x.size()),
+              &options.progress};
   report(o, s.initial_cost);  // evaluation 0: the start
   Opt opt(nlopt_create(algorithm, static_cast<unsigned>(p)));
   if (!opt) throw Error(ExitCode::kInternal, "nlopt could not create " + algorithm_name);

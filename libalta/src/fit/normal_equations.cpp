@@ -1,13 +1,13 @@
 #include "fit/normal_equations.h"
 
-#include "fit/channel_rendezvous.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
 #include <thread>
 #include <utility>
+
+#include "fit/channel_rendezvous.h"
 
 namespace alta::fit {
 namespace {
@@ -133,7 +133,8 @@ std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
   std::vector<int> index(table, -1);
   auto key = [&](const int* e) {
     std::size_t k = 0;
-    for (int c = d - 1; c >= 0; --c) k = k * static_cast<std::size_t>(top + 1) + static_cast<std::size_t>(e[c]);
+    for (int c = d - 1; c >= 0; --c)
+      k = k * static_cast<std::size_t>(top + 1) + static_cast<std::size_t>(e[c]);
     return k;
   };
   for (int j = 0; j < m->functions.size(); ++j) index[key(m->functions.exponents(j).data())] = j;
@@ -141,7 +142,8 @@ std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
   std::vector<std::vector<std::vector<std::pair<int, double>>>> one_d(
       static_cast<std::size_t>(top / 2 + 1));
   for (int a = 0; a <= top / 2; ++a)
-    for (int b = 0; b <= top / 2; ++b) one_d[static_cast<std::size_t>(a)].push_back(product_1d(shape.basis(), a, b));
+    for (int b = 0; b <= top / 2; ++b)
+      one_d[static_cast<std::size_t>(a)].push_back(product_1d(shape.basis(), a, b));
 
   // Basis index of unknown u: a_u, then b_1, b_2, ...
   auto basis_index = [&](std::size_t u) {
@@ -252,9 +254,12 @@ void NormalEquations::pass(const std::vector<Request*>& requests) {
         for (std::size_t k = 0; k < requests.size(); ++k) {
           const Request& r = *requests[k];
           evaluate_parts(lane, r.a, r.b);
-          if (!r.gram) add_cost(lane, piece, r, k);
-          else if (moments_) add_moments(lane, piece, r, k);
-          else add_products(lane, piece, r, k);
+          if (!r.gram)
+            add_cost(lane, piece, r, k);
+          else if (moments_)
+            add_moments(lane, piece, r, k);
+          else
+            add_products(lane, piece, r, k);
         }
       }
     }
@@ -269,8 +274,10 @@ void NormalEquations::pass(const std::vector<Request*>& requests) {
     r.cost = {};
     for (const Lane& lane : lanes) r.cost = add(r.cost, lane.slots[k].cost);
     if (!r.gram) continue;
-    if (moments_) finish_moments(lanes, k, r);
-    else finish_products(lanes, k, r);
+    if (moments_)
+      finish_moments(lanes, k, r);
+    else
+      finish_products(lanes, k, r);
   }
 }
 
@@ -284,8 +291,10 @@ void NormalEquations::evaluate_basis(Lane& lane, const Piece& piece,
   const stream::SampleView v = data_.block(piece.block);
   double u[stream::kMaxDimIn];
   for (std::size_t i = 0; i < block_; ++i) {
-    if (i < piece.count) shape_.to_unit_box(v.input(piece.first + i), u);
-    else std::fill(u, u + d, 0.0);
+    if (i < piece.count)
+      shape_.to_unit_box(v.input(piece.first + i), u);
+    else
+      std::fill(u, u + d, 0.0);
     for (std::size_t k = 0; k < d; ++k) lane.t[k * block_ + i] = u[k];
   }
   functions.evaluate_batch(lane.t.data(), block_, lane.phi.data(), lane.workspace.data());
@@ -329,9 +338,8 @@ void NormalEquations::add_products(Lane& lane, const Piece& piece, const Request
   if (lane.rows.cols() != n + 1) lane.rows.resize(static_cast<Eigen::Index>(block_), n + 1);
   const stream::SampleView v = data_.block(piece.block);
   for (std::size_t i = 0; i < piece.count; ++i) {
-    const RowFactors k = row_factors(lane.p[i], lane.q[i],
-                                     v.value(piece.first + i)[request.channel], request.kind,
-                                     sums.cost);
+    const RowFactors k = row_factors(
+        lane.p[i], lane.q[i], v.value(piece.first + i)[request.channel], request.kind, sums.cost);
     const double sv = -k.s * k.v;
     double* row = lane.rows.data() + static_cast<Eigen::Index>(i) * (n + 1);
     const double* phi = lane.phi.data() + i;
@@ -367,9 +375,8 @@ void NormalEquations::add_moments(Lane& lane, const Piece& piece, const Request&
   double* w[Moments::kCount];
   for (int k = 0; k < Moments::kCount; ++k) w[k] = &lane.weights(0, m.column_of[k]);
   for (std::size_t i = 0; i < piece.count; ++i) {
-    const auto [s, value, r] = row_factors(lane.p[i], lane.q[i],
-                                           v.value(piece.first + i)[request.channel],
-                                           request.kind, sums.cost);
+    const auto [s, value, r] = row_factors(
+        lane.p[i], lane.q[i], v.value(piece.first + i)[request.channel], request.kind, sums.cost);
     const double s2 = s * s;
     w[0][i] = s2;
     w[1][i] = s2 * value;

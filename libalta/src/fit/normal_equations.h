@@ -121,7 +121,8 @@ class NormalEquations {
   void submit(Request& request);
   // The basis values of `functions` (term-major) at a piece's samples, into
   // the lane's buffers; a short piece is padded with t = 0.
-  void evaluate_basis(Lane& lane, const Piece& piece, const rational::BasisFunctions& functions) const;
+  void evaluate_basis(Lane& lane, const Piece& piece,
+                      const rational::BasisFunctions& functions) const;
   // p and q at the piece's samples from the lane's basis values.
   void evaluate_parts(Lane& lane, const double* a, const double* b) const;
   void add_products(Lane& lane, const Piece& piece, const Request& request, std::size_t slot) const;

@@ -17,9 +17,9 @@ Problem::Problem(const model::Model& model, const FitData& data, const FitOption
   for (std::size_t s = 0; s < data.count(); ++s)
     if (filter.keep(data.direction(s))) samples_.push_back(s);
   if (samples_.empty())
-    throw DataError(data.count() == 0 ? std::string("the data holds no sample to fit")
-                                      : "no sample is within " + field("max_theta") +
-                                            " of the normal");
+    throw DataError(data.count() == 0
+                        ? std::string("the data holds no sample to fit")
+                        : "no sample is within " + field("max_theta") + " of the normal");
   lower_.resize(static_cast<std::size_t>(p_));
   upper_.resize(lower_.size());
   model.free_bounds(lower_.data(), upper_.data());

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "alta/error.h"
-#include "alta/stream/sink.h"
 #include "alta/stream/reader.h"
+#include "alta/stream/sink.h"
 
 namespace alta::fit {
 namespace {
@@ -73,8 +73,8 @@ void RationalData::append(const stream::SampleView& v) {
         if (!std::isfinite(lo[i]) || !std::isfinite(up[i]))
           throw DataError(where + " has an interval bound that is not finite [" + number(lo[i]) +
                           ", " + number(up[i]) + "]");
-        throw DataError(where + " has a lower bound " + number(lo[i]) +
-                        " above its upper bound " + number(up[i]) + "; swap or fix the bounds");
+        throw DataError(where + " has a lower bound " + number(lo[i]) + " above its upper bound " +
+                        number(up[i]) + "; swap or fix the bounds");
       }
       std::copy(lo, lo + n * dout, to.lower);
       std::copy(up, up + n * dout, to.upper);
@@ -83,9 +83,12 @@ void RationalData::append(const stream::SampleView& v) {
   }
 }
 
-bool RationalData::read(stream::StreamReader& reader) { return stream::copy_dataset(reader, *this); }
+bool RationalData::read(stream::StreamReader& reader) {
+  return stream::copy_dataset(reader, *this);
+}
 
-RationalData RationalData::from_samples(const stream::Header& header, const stream::SampleBlock& samples) {
+RationalData RationalData::from_samples(const stream::Header& header,
+                                        const stream::SampleBlock& samples) {
   RationalData d;
   stream::copy_dataset(header, samples, d);
   return d;
@@ -110,8 +113,8 @@ void RationalData::make_intervals(double dt, IntervalWidth width) {
   header_.confidence = stream::Confidence::kSymmetric;
 }
 
-rational::RationalFunction function_for_data(const RationalData& data, rational::Basis basis, int numerator_terms,
-                                   int denominator_terms) {
+rational::RationalFunction function_for_data(const RationalData& data, rational::Basis basis,
+                                             int numerator_terms, int denominator_terms) {
   if (data.count() == 0) throw DataError("the data holds no sample to fit");
   std::vector<double> min = data.input_min(), max = data.input_max();
   for (std::size_t k = 0; k < min.size(); ++k)
@@ -120,7 +123,7 @@ rational::RationalFunction function_for_data(const RationalData& data, rational:
       max[k] += 0.5;
     }
   return rational::RationalFunction(basis, data.dim_in(), data.channels(), numerator_terms,
-                          denominator_terms, std::move(min), std::move(max));
+                                    denominator_terms, std::move(min), std::move(max));
 }
 
 }  // namespace alta::fit

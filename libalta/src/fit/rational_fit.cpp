@@ -2,10 +2,9 @@
 
 #include <limits>
 
+#include "alta/error.h"
 #include "alta/fit/dca.h"
 #include "alta/fit/vertical_segments.h"
-
-#include "alta/error.h"
 #include "alta/io/number_format.h"
 #include "util/text.h"
 
@@ -41,8 +40,8 @@ model::Model fit_ls(RationalData& data, const RationalFitOptions& options) {
   out.termination = "np " + std::to_string(r.function.numerator_terms()) + ", nq " +
                     std::to_string(r.function.denominator_terms()) + ", " +
                     std::to_string(s.reweighting_iterations) + " reweighted solves, " +
-                    std::to_string(s.refinement_iterations) + " refinement iterations: " +
-                    s.termination;
+                    std::to_string(s.refinement_iterations) +
+                    " refinement iterations: " + s.termination;
   out.converged = s.converged;
   out.iterations = s.iterations;
   out.initial_cost = s.reweighted_rss;

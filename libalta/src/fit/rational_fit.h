@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "alta/model/model.h"
 #include "alta/fit/least_squares.h"
 #include "alta/fit/rational_data.h"
+#include "alta/model/model.h"
 
 namespace alta::fit {
 

@@ -33,10 +33,10 @@
 // counted in the summary (violated_intervals, interpolates).
 #pragma once
 
-#include "alta/rational/basis.h"
 #include "alta/fit/qp.h"
 #include "alta/fit/rational_data.h"
 #include "alta/fit/vertical_segments.h"
+#include "alta/rational/basis.h"
 
 namespace alta::fit {
 

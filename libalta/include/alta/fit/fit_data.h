@@ -10,8 +10,8 @@
 #include "alta/fit/sample_blocks.h"
 #include "alta/stream/header.h"
 #include "alta/stream/reader.h"
-#include "alta/stream/sink.h"
 #include "alta/stream/samples.h"
+#include "alta/stream/sink.h"
 
 namespace alta::fit {
 

@@ -48,8 +48,8 @@
 #include <string>
 #include <string_view>
 
-#include "alta/rational/basis.h"
 #include "alta/fit/rational_data.h"
+#include "alta/rational/basis.h"
 #include "alta/rational/rational_function.h"
 
 namespace alta::fit {
@@ -151,7 +151,8 @@ LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquare
 // denominator is first normalized to b_0 = 1 (a channel whose b_0 is 0 is
 // refined from p = 0, q = 1). Throws DataError when function does not fit
 // the data's dimensions.
-LeastSquaresSummary refine_least_squares(rational::RationalFunction& function, const RationalData& data,
+LeastSquaresSummary refine_least_squares(rational::RationalFunction& function,
+                                         const RationalData& data,
                                          const LeastSquaresOptions& options);
 
 }  // namespace alta::fit

@@ -23,8 +23,8 @@
 #include "alta/rational/rational_function.h"
 #include "alta/stream/header.h"
 #include "alta/stream/reader.h"
-#include "alta/stream/sink.h"
 #include "alta/stream/samples.h"
+#include "alta/stream/sink.h"
 
 namespace alta::fit {
 
@@ -88,7 +88,7 @@ class RationalData : private stream::SampleSink {
 // coordinate that does not vary (a slice at fixed phi_d) gets a box of
 // width 1 around its value, so that it is t = 0 at every sample. Throws
 // DataError when data holds no sample.
-rational::RationalFunction function_for_data(const RationalData& data, rational::Basis basis, int numerator_terms,
-                                   int denominator_terms);
+rational::RationalFunction function_for_data(const RationalData& data, rational::Basis basis,
+                                             int numerator_terms, int denominator_terms);
 
 }  // namespace alta::fit

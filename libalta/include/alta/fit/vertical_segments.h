@@ -61,9 +61,9 @@
 #include <string>
 #include <vector>
 
-#include "alta/rational/basis.h"
 #include "alta/fit/qp.h"
 #include "alta/fit/rational_data.h"
+#include "alta/rational/basis.h"
 #include "alta/rational/rational_function.h"
 
 namespace alta::fit {
