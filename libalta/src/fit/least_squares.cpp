@@ -2,11 +2,11 @@
 
 #include <Eigen/Dense>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
-#include <optional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -14,7 +14,7 @@
 #include "alta/error.h"
 #include "fit/normal_equations.h"
 
-namespace alta::rational {
+namespace alta::fit {
 namespace {
 
 // Largest number of terms of p or of q: beyond it the Gram matrices alone
@@ -66,17 +66,20 @@ Eigen::VectorXd solve_linearized(const Eigen::MatrixXd& g) {
 // Channel c's unknowns and the coefficients they make.
 struct Point {
   std::vector<double> a, b;  // b[0] = 1
-  Point(int np, int nq) : a(static_cast<std::size_t>(np), 0.0), b(static_cast<std::size_t>(nq), 0.0) {
+  Point(int np, int nq)
+      : a(static_cast<std::size_t>(np), 0.0), b(static_cast<std::size_t>(nq), 0.0) {
     b[0] = 1;
   }
   void set(const Eigen::VectorXd& x) {
     for (std::size_t i = 0; i < a.size(); ++i) a[i] = x[static_cast<Eigen::Index>(i)];
-    for (std::size_t j = 1; j < b.size(); ++j) b[j] = x[static_cast<Eigen::Index>(a.size() + j - 1)];
+    for (std::size_t j = 1; j < b.size(); ++j)
+      b[j] = x[static_cast<Eigen::Index>(a.size() + j - 1)];
   }
   Eigen::VectorXd unknowns() const {
     Eigen::VectorXd x(static_cast<Eigen::Index>(a.size() + b.size() - 1));
     for (std::size_t i = 0; i < a.size(); ++i) x[static_cast<Eigen::Index>(i)] = a[i];
-    for (std::size_t j = 1; j < b.size(); ++j) x[static_cast<Eigen::Index>(a.size() + j - 1)] = b[j];
+    for (std::size_t j = 1; j < b.size(); ++j)
+      x[static_cast<Eigen::Index>(a.size() + j - 1)] = b[j];
     return x;
   }
 };
@@ -213,8 +216,8 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
         c = equations.cost(channel, trial.a.data(), trial.b.data());
     }
     if (std::getenv("ALTA_RATIONAL_TRACE"))
-      std::fprintf(stderr, "lm %d: cost %.12g trial %.12g mu %.3g predicted %.3g%s\n", it,
-                   cost.sum, c.sum, mu, predicted, with_gram ? " (with gram)" : "");
+      std::fprintf(stderr, "lm %d: cost %.12g trial %.12g mu %.3g predicted %.3g%s\n", it, cost.sum,
+                   c.sum, mu, predicted, with_gram ? " (with gram)" : "");
     const bool adds_poles = keep_sign && finite && c.sign_changes() > cost.sign_changes();
     last_accepted = finite && c.finite() && c.sum < cost.sum && !adds_poles;
     if (!last_accepted) {
@@ -238,11 +241,10 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
     if (one_sign && c.sign_changes() == 0) one_sign->offer(point, cost);
     if (c.sum == 0 || decrease <= options.tolerance || small_step) {
       out.converged = true;
-      out.termination = c.sum == 0 ? "exact fit"
-                        : small_step
-                            ? "the step changed the coefficients by less than the tolerance"
-                            : "the cost decreased by less than the tolerance (" +
-                                  format(decrease) + ")";
+      out.termination =
+          c.sum == 0   ? "exact fit"
+          : small_step ? "the step changed the coefficients by less than the tolerance"
+                       : "the cost decreased by less than the tolerance (" + format(decrease) + ")";
       return;
     }
     if (with_gram) {
@@ -254,11 +256,11 @@ void refine(NormalEquations& equations, int channel, const LeastSquaresOptions& 
     }
     take_gram();
   }
-  out.termination = "maximum number of iterations (" + std::to_string(options.max_iterations) +
-                    ") reached";
+  out.termination =
+      "maximum number of iterations (" + std::to_string(options.max_iterations) + ") reached";
 }
 
-void check_shapes(const RationalFunction& f, const RationalData& data) {
+void check_shapes(const rational::RationalFunction& f, const RationalData& data) {
   if (f.dim_in() != data.dim_in() || f.channels() != data.channels())
     throw DataError("a rational function of " + std::to_string(f.dim_in()) + " coordinates and " +
                     std::to_string(f.channels()) + " channels does not fit data of " +
@@ -274,7 +276,7 @@ void check_shapes(const RationalFunction& f, const RationalData& data) {
 
 // The summary's figures of the final function, over every sample and
 // channel, from the very values evaluate() gives.
-void measure(const RationalFunction& f, const RationalData& data, int threads,
+void measure(const rational::RationalFunction& f, const RationalData& data, int threads,
              LeastSquaresSummary& s) {
   const int t = std::clamp(threads, 1, NormalEquations::kLanes);
   const std::size_t blocks = data.block_count();
@@ -304,8 +306,8 @@ void measure(const RationalFunction& f, const RationalData& data, int threads,
           part.rss += e * e;
           part.linf = std::isnan(e) ? e : std::max(part.linf, std::abs(e));
           if (v.has_bounds()) {
-            const std::size_t k = i * static_cast<std::size_t>(f.channels()) +
-                                  static_cast<std::size_t>(c);
+            const std::size_t k =
+                i * static_cast<std::size_t>(f.channels()) + static_cast<std::size_t>(c);
             if (out[static_cast<std::size_t>(c)] >= v.lower[k] &&
                 out[static_cast<std::size_t>(c)] <= v.upper[k])
               ++part.within;
@@ -342,7 +344,7 @@ void measure(const RationalFunction& f, const RationalData& data, int threads,
 
 // Runs the stages on channel c of f, from f's coefficients (which it does
 // not change: the result is in `point`).
-ChannelOutcome fit_channel(NormalEquations& equations, const RationalFunction& f, int c,
+ChannelOutcome fit_channel(NormalEquations& equations, const rational::RationalFunction& f, int c,
                            const LeastSquaresOptions& options, bool linear_stages, Point& point,
                            double& start_cost) {
   const auto a = f.numerator(c);
@@ -388,14 +390,15 @@ ChannelOutcome fit_channel(NormalEquations& equations, const RationalFunction& f
     out.converged = again.converged;
     out.termination =
         "the first refinement ended with poles among the samples; refined again keeping q's "
-        "sign at the samples: " + again.termination;
+        "sign at the samples: " +
+        again.termination;
   }
   return out;
 }
 
 // Runs the stages on every channel of f, from f's coefficients, the
 // channels side by side so that each pass over the data serves them all.
-LeastSquaresSummary run(RationalFunction& f, const RationalData& data,
+LeastSquaresSummary run(rational::RationalFunction& f, const RationalData& data,
                         const LeastSquaresOptions& options, bool linear_stages) {
   const auto start = std::chrono::steady_clock::now();
   LeastSquaresSummary s;
@@ -441,39 +444,40 @@ LeastSquaresSummary run(RationalFunction& f, const RationalData& data,
 
 }  // namespace
 
+void check_terms(std::string_view name, int terms) {
+  if (terms < 1) throw UsageError(field(name) + " must be at least 1");
+}
+
 void LeastSquaresOptions::validate() const {
-  auto check_size = [](int terms, int degree, const char* what) {
-    if (terms < 0) throw UsageError(std::string("--") + what + " must be at least 1");
+  // what: "numerator" or "denominator", the prefix of its fields' names.
+  auto check_size = [](int terms, int degree, const std::string& what) {
+    if (terms != 0) check_terms(what + "_terms", terms);
     if (terms == 0 && degree < 0)
-      throw UsageError(std::string("the ") +
-                       (std::string_view(what) == "np" ? "numerator" : "denominator") +
-                       " needs a size: give --" + what + " N (terms) or --" +
-                       (std::string_view(what) == "np" ? "numerator" : "denominator") +
-                       "-degree D");
+      throw UsageError("the " + what + " needs a size: give " + field(what + "_terms") +
+                       " N (terms) or " + field(what + "_degree") + " D");
     if (terms > kMaxTerms)
-      throw UsageError(std::string("--") + what + " must be at most " +
-                       std::to_string(kMaxTerms));
+      throw UsageError(field(what + "_terms") + " must be at most " + std::to_string(kMaxTerms));
   };
-  check_size(numerator_terms, numerator_degree, "np");
-  check_size(denominator_terms, denominator_degree, "nq");
+  check_size(numerator_terms, numerator_degree, "numerator");
+  check_size(denominator_terms, denominator_degree, "denominator");
   if (reweighting_iterations < 1)
     throw UsageError("the linearized problem needs at least one solve (reweighting iterations)");
-  if (max_iterations < 0) throw UsageError("--max-iterations must be at least 0");
+  if (max_iterations < 0) throw UsageError(field("max_iterations") + " must be at least 0");
   if (!(tolerance > 0) || !std::isfinite(tolerance))
-    throw UsageError("--tolerance must be a positive number");
-  if (threads < 1) throw UsageError("--threads must be at least 1");
+    throw UsageError(field("tolerance") + " must be a positive number");
+  if (threads < 1) throw UsageError(field("threads") + " must be at least 1");
 }
 
 int LeastSquaresOptions::numerator_count(int dim_in) const {
   if (numerator_terms > 0) return numerator_terms;
-  return static_cast<int>(std::min<std::size_t>(terms_for_degree(dim_in, numerator_degree),
-                                                kMaxTerms + 1));
+  return static_cast<int>(
+      std::min<std::size_t>(rational::terms_for_degree(dim_in, numerator_degree), kMaxTerms + 1));
 }
 
 int LeastSquaresOptions::denominator_count(int dim_in) const {
   if (denominator_terms > 0) return denominator_terms;
-  return static_cast<int>(std::min<std::size_t>(terms_for_degree(dim_in, denominator_degree),
-                                                kMaxTerms + 1));
+  return static_cast<int>(
+      std::min<std::size_t>(rational::terms_for_degree(dim_in, denominator_degree), kMaxTerms + 1));
 }
 
 LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquaresOptions& options) {
@@ -489,21 +493,23 @@ LeastSquaresResult fit_least_squares(const RationalData& data, const LeastSquare
   } else {
     const std::vector<double> lo(static_cast<std::size_t>(data.dim_in()), -1.0),
         hi(static_cast<std::size_t>(data.dim_in()), 1.0);
-    r.function = RationalFunction(options.basis, data.dim_in(), data.channels(), np, nq, lo, hi);
+    r.function =
+        rational::RationalFunction(options.basis, data.dim_in(), data.channels(), np, nq, lo, hi);
   }
   check_shapes(r.function, data);
   r.summary = run(r.function, data, options, true);
   return r;
 }
 
-LeastSquaresSummary refine_least_squares(RationalFunction& function, const RationalData& data,
+LeastSquaresSummary refine_least_squares(rational::RationalFunction& function,
+                                         const RationalData& data,
                                          const LeastSquaresOptions& options) {
-  if (options.max_iterations < 0) throw UsageError("--max-iterations must be at least 0");
+  if (options.max_iterations < 0) throw UsageError(field("max_iterations") + " must be at least 0");
   if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
-    throw UsageError("--tolerance must be a positive number");
-  if (options.threads < 1) throw UsageError("--threads must be at least 1");
+    throw UsageError(field("tolerance") + " must be a positive number");
+  if (options.threads < 1) throw UsageError(field("threads") + " must be at least 1");
   check_shapes(function, data);
   return run(function, data, options, false);
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 #include <numeric>
 #include <thread>
 #include <utility>
 
-namespace alta::rational {
+#include "fit/channel_rendezvous.h"
+
+namespace alta::fit {
 namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -22,14 +21,14 @@ constexpr std::size_t kMaxIndexTable = std::size_t{1} << 22;
 constexpr std::size_t kMaxProductTerms = std::size_t{1} << 24;
 
 // phi_a phi_b = sum of c phi_g over the (g, c) returned, for one coordinate.
-std::vector<std::pair<int, double>> product_1d(Basis basis, int a, int b) {
+std::vector<std::pair<int, double>> product_1d(rational::Basis basis, int a, int b) {
   switch (basis) {
-    case Basis::kMonomial:
+    case rational::Basis::kMonomial:
       return {{a + b, 1.0}};
-    case Basis::kChebyshev:
+    case rational::Basis::kChebyshev:
       if (a == 0 || b == 0) return {{a + b, 1.0}};
       return {{a + b, 0.5}, {std::abs(a - b), 0.5}};
-    case Basis::kLegendre: {
+    case rational::Basis::kLegendre: {
       // Adams (1878): P_a P_b = sum_k A_{a-k} A_k A_{b-k} / A_{a+b-k}
       //   * (2a + 2b - 4k + 1) / (2a + 2b - 2k + 1) * P_{a+b-2k},
       // A_n = (2n - 1)!! / n!; every coefficient is positive.
@@ -90,7 +89,7 @@ bool PointCost::finite() const { return std::isfinite(sum) && std::isfinite(max)
 struct NormalEquations::Moments {
   // The five moments, by weight: s^2, s^2 v, s^2 v^2, s r, s v r.
   static constexpr int kCount = 5;
-  BasisFunctions functions;
+  rational::BasisFunctions functions;
   // How many terms moment k sums (the degree its products reach).
   std::array<Eigen::Index, kCount> size{};
   // The moments as columns, longest first: column c holds moment
@@ -102,24 +101,24 @@ struct NormalEquations::Moments {
   std::vector<double> weight;
 
   // Null when the moments would not pay (or not fit).
-  static std::unique_ptr<Moments> make(const RationalFunction& shape, GramMethod method);
+  static std::unique_ptr<Moments> make(const rational::RationalFunction& shape, GramMethod method);
 };
 
 std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
-    const RationalFunction& shape, GramMethod method) {
+    const rational::RationalFunction& shape, GramMethod method) {
   if (method == GramMethod::kProducts) return nullptr;
   const int d = shape.dim_in(), np = shape.numerator_terms(), nq = shape.denominator_terms();
-  const int dp = degree_for_terms(d, static_cast<std::size_t>(np));
-  const int dq = degree_for_terms(d, static_cast<std::size_t>(nq));
+  const int dp = rational::degree_for_terms(d, static_cast<std::size_t>(np));
+  const int dq = rational::degree_for_terms(d, static_cast<std::size_t>(nq));
   const int top = 2 * std::max(dp, dq);
-  const std::size_t big = terms_for_degree(d, top);
+  const std::size_t big = rational::terms_for_degree(d, top);
   std::size_t table = 1;
   for (int k = 0; k < d && table <= kMaxIndexTable; ++k) table *= static_cast<std::size_t>(top + 1);
   if (big > kMaxMomentTerms || table > kMaxIndexTable) return nullptr;
   auto m = std::make_unique<Moments>();
-  m->size = {static_cast<Eigen::Index>(terms_for_degree(d, 2 * dp)),
-             static_cast<Eigen::Index>(terms_for_degree(d, dp + dq)),
-             static_cast<Eigen::Index>(terms_for_degree(d, 2 * dq)), np, nq};
+  m->size = {static_cast<Eigen::Index>(rational::terms_for_degree(d, 2 * dp)),
+             static_cast<Eigen::Index>(rational::terms_for_degree(d, dp + dq)),
+             static_cast<Eigen::Index>(rational::terms_for_degree(d, 2 * dq)), np, nq};
   std::iota(m->moment_of.begin(), m->moment_of.end(), 0);
   std::stable_sort(m->moment_of.begin(), m->moment_of.end(),
                    [&](int x, int y) { return m->size[x] > m->size[y]; });
@@ -130,11 +129,12 @@ std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
   for (Eigen::Index k : m->size) cost += static_cast<std::size_t>(k);
   if (method == GramMethod::kAuto && 2 * cost >= products) return nullptr;
 
-  m->functions = BasisFunctions(shape.basis(), d, static_cast<int>(big));
+  m->functions = rational::BasisFunctions(shape.basis(), d, static_cast<int>(big));
   std::vector<int> index(table, -1);
   auto key = [&](const int* e) {
     std::size_t k = 0;
-    for (int c = d - 1; c >= 0; --c) k = k * static_cast<std::size_t>(top + 1) + static_cast<std::size_t>(e[c]);
+    for (int c = d - 1; c >= 0; --c)
+      k = k * static_cast<std::size_t>(top + 1) + static_cast<std::size_t>(e[c]);
     return k;
   };
   for (int j = 0; j < m->functions.size(); ++j) index[key(m->functions.exponents(j).data())] = j;
@@ -142,7 +142,8 @@ std::unique_ptr<NormalEquations::Moments> NormalEquations::Moments::make(
   std::vector<std::vector<std::vector<std::pair<int, double>>>> one_d(
       static_cast<std::size_t>(top / 2 + 1));
   for (int a = 0; a <= top / 2; ++a)
-    for (int b = 0; b <= top / 2; ++b) one_d[static_cast<std::size_t>(a)].push_back(product_1d(shape.basis(), a, b));
+    for (int b = 0; b <= top / 2; ++b)
+      one_d[static_cast<std::size_t>(a)].push_back(product_1d(shape.basis(), a, b));
 
   // Basis index of unknown u: a_u, then b_1, b_2, ...
   auto basis_index = [&](std::size_t u) {
@@ -193,81 +194,7 @@ struct NormalEquations::Lane {
   std::vector<Sums> slots;  // one per request
 };
 
-// What a channel asks of a pass, and what the pass gives back.
-struct NormalEquations::Request {
-  bool gram = false;  // else the cost alone
-  int channel = 0;
-  const double* a = nullptr;
-  const double* b = nullptr;
-  Linearization kind = Linearization::kTrue;
-  Eigen::MatrixXd* g = nullptr;
-  PointCost cost;
-};
-
-// The channels' meeting point: requests wait until every channel still
-// fitting has made one, and the last to arrive runs the pass for all.
-// Between passes at most `threads` channels compute (their solves).
-class NormalEquations::Rendezvous {
- public:
-  Rendezvous(int channels, int threads) : active_(channels), threads_(threads) {}
-
-  void start() {
-    std::unique_lock lock(mutex_);
-    take_turn(lock);
-  }
-
-  void submit(NormalEquations& equations, Request& request) {
-    std::unique_lock lock(mutex_);
-    pending_.push_back(&request);
-    --computing_;
-    if (static_cast<int>(pending_.size()) == active_) {
-      run(equations);
-    } else {
-      cv_.notify_all();  // a turn to compute is free
-      const std::uint64_t round = round_;
-      cv_.wait(lock, [&] { return round_ != round; });
-    }
-    take_turn(lock);  // leave() gives it back, however the channel ends
-    if (failure_) std::rethrow_exception(failure_);
-  }
-
-  void leave(NormalEquations& equations) {
-    std::unique_lock lock(mutex_);
-    --active_;
-    --computing_;
-    if (!pending_.empty() && static_cast<int>(pending_.size()) == active_) run(equations);
-    else cv_.notify_all();
-  }
-
- private:
-  void take_turn(std::unique_lock<std::mutex>& lock) {
-    cv_.wait(lock, [&] { return computing_ < threads_; });
-    ++computing_;
-  }
-  // With the lock held: every other channel is waiting.
-  void run(NormalEquations& equations) {
-    std::vector<Request*> batch;
-    std::swap(batch, pending_);
-    std::sort(batch.begin(), batch.end(),
-              [](const Request* x, const Request* y) { return x->channel < y->channel; });
-    try {
-      equations.pass(batch);
-    } catch (...) {
-      failure_ = std::current_exception();
-    }
-    ++round_;
-    cv_.notify_all();
-  }
-
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<Request*> pending_;
-  int active_, threads_, computing_ = 0;
-  std::uint64_t round_ = 0;
-  std::exception_ptr failure_;
-};
-
-NormalEquations::NormalEquations(const RationalData& data, const RationalFunction& shape,
+NormalEquations::NormalEquations(const RationalData& data, const rational::RationalFunction& shape,
                                  int threads, GramMethod method)
     : data_(data),
       shape_(shape),
@@ -283,37 +210,8 @@ NormalEquations::NormalEquations(const RationalData& data, const RationalFunctio
   }
 }
 
+// Here, where Moments is complete (and Rendezvous, from channel_rendezvous.h).
 NormalEquations::~NormalEquations() = default;
-
-void NormalEquations::for_each_channel(int channels, const std::function<void(int)>& fit) {
-  if (channels <= 1) {
-    for (int c = 0; c < channels; ++c) fit(c);
-    return;
-  }
-  rendezvous_ = std::make_unique<Rendezvous>(channels, threads_);
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(channels));
-  {
-    std::vector<std::jthread> pool;
-    for (int c = 0; c < channels; ++c)
-      pool.emplace_back([&, c] {
-        rendezvous_->start();
-        try {
-          fit(c);
-        } catch (...) {
-          errors[static_cast<std::size_t>(c)] = std::current_exception();
-        }
-        rendezvous_->leave(*this);
-      });
-  }
-  rendezvous_.reset();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
-void NormalEquations::submit(Request& request) {
-  if (rendezvous_) rendezvous_->submit(*this, request);
-  else pass({&request});
-}
 
 bool NormalEquations::gram(int channel, const double* a, const double* b, Linearization kind,
                            Eigen::MatrixXd& g, PointCost& cost) {
@@ -343,7 +241,7 @@ void NormalEquations::pass(const std::vector<Request*>& requests) {
   bool any_gram = false;
   for (const Request* r : requests) any_gram = any_gram || r->gram;
   // The moments' basis begins with the shape's terms, in the same order.
-  const BasisFunctions& functions =
+  const rational::BasisFunctions& functions =
       moments_ && any_gram ? moments_->functions : shape_.basis_functions();
   std::vector<Lane> lanes(kLanes);
   for (Lane& lane : lanes) lane.slots.resize(requests.size());
@@ -356,9 +254,12 @@ void NormalEquations::pass(const std::vector<Request*>& requests) {
         for (std::size_t k = 0; k < requests.size(); ++k) {
           const Request& r = *requests[k];
           evaluate_parts(lane, r.a, r.b);
-          if (!r.gram) add_cost(lane, piece, r, k);
-          else if (moments_) add_moments(lane, piece, r, k);
-          else add_products(lane, piece, r, k);
+          if (!r.gram)
+            add_cost(lane, piece, r, k);
+          else if (moments_)
+            add_moments(lane, piece, r, k);
+          else
+            add_products(lane, piece, r, k);
         }
       }
     }
@@ -373,13 +274,15 @@ void NormalEquations::pass(const std::vector<Request*>& requests) {
     r.cost = {};
     for (const Lane& lane : lanes) r.cost = add(r.cost, lane.slots[k].cost);
     if (!r.gram) continue;
-    if (moments_) finish_moments(lanes, k, r);
-    else finish_products(lanes, k, r);
+    if (moments_)
+      finish_moments(lanes, k, r);
+    else
+      finish_products(lanes, k, r);
   }
 }
 
 void NormalEquations::evaluate_basis(Lane& lane, const Piece& piece,
-                                     const BasisFunctions& functions) const {
+                                     const rational::BasisFunctions& functions) const {
   const std::size_t d = static_cast<std::size_t>(shape_.dim_in());
   const std::size_t terms = static_cast<std::size_t>(functions.size());
   lane.t.resize(d * block_);
@@ -388,8 +291,10 @@ void NormalEquations::evaluate_basis(Lane& lane, const Piece& piece,
   const stream::SampleView v = data_.block(piece.block);
   double u[stream::kMaxDimIn];
   for (std::size_t i = 0; i < block_; ++i) {
-    if (i < piece.count) shape_.to_unit_box(v.input(piece.first + i), u);
-    else std::fill(u, u + d, 0.0);
+    if (i < piece.count)
+      shape_.to_unit_box(v.input(piece.first + i), u);
+    else
+      std::fill(u, u + d, 0.0);
     for (std::size_t k = 0; k < d; ++k) lane.t[k * block_ + i] = u[k];
   }
   functions.evaluate_batch(lane.t.data(), block_, lane.phi.data(), lane.workspace.data());
@@ -433,9 +338,8 @@ void NormalEquations::add_products(Lane& lane, const Piece& piece, const Request
   if (lane.rows.cols() != n + 1) lane.rows.resize(static_cast<Eigen::Index>(block_), n + 1);
   const stream::SampleView v = data_.block(piece.block);
   for (std::size_t i = 0; i < piece.count; ++i) {
-    const RowFactors k = row_factors(lane.p[i], lane.q[i],
-                                     v.value(piece.first + i)[request.channel], request.kind,
-                                     sums.cost);
+    const RowFactors k = row_factors(
+        lane.p[i], lane.q[i], v.value(piece.first + i)[request.channel], request.kind, sums.cost);
     const double sv = -k.s * k.v;
     double* row = lane.rows.data() + static_cast<Eigen::Index>(i) * (n + 1);
     const double* phi = lane.phi.data() + i;
@@ -471,9 +375,8 @@ void NormalEquations::add_moments(Lane& lane, const Piece& piece, const Request&
   double* w[Moments::kCount];
   for (int k = 0; k < Moments::kCount; ++k) w[k] = &lane.weights(0, m.column_of[k]);
   for (std::size_t i = 0; i < piece.count; ++i) {
-    const auto [s, value, r] = row_factors(lane.p[i], lane.q[i],
-                                           v.value(piece.first + i)[request.channel],
-                                           request.kind, sums.cost);
+    const auto [s, value, r] = row_factors(
+        lane.p[i], lane.q[i], v.value(piece.first + i)[request.channel], request.kind, sums.cost);
     const double s2 = s * s;
     w[0][i] = s2;
     w[1][i] = s2 * value;
@@ -532,4 +435,4 @@ void NormalEquations::finish_moments(std::vector<Lane>& lanes, std::size_t slot,
   g(n, n) = rr;
 }
 
-}  // namespace alta::rational
+}  // namespace alta::fit

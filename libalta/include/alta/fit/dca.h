@@ -33,15 +33,15 @@
 // counted in the summary (violated_intervals, interpolates).
 #pragma once
 
-#include "alta/rational/basis.h"
 #include "alta/fit/qp.h"
 #include "alta/fit/rational_data.h"
 #include "alta/fit/vertical_segments.h"
+#include "alta/rational/basis.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 struct DcaOptions {
-  Basis basis = Basis::kChebyshev;
+  rational::Basis basis = rational::Basis::kChebyshev;
   int numerator_terms = 0;    // np >= 1
   int denominator_terms = 0;  // nq >= 1
   // q(u_i) >= denominator_floor keeps the denominator away from 0 at the
@@ -61,4 +61,4 @@ struct DcaOptions {
 // data has fewer samples than np + nq.
 IntervalFitResult fit_dca(const RationalData& data, const DcaOptions& options);
 
-}  // namespace alta::rational
+}  // namespace alta::fit

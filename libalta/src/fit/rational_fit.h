@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
-#include "alta/model/model.h"
 #include "alta/fit/least_squares.h"
 #include "alta/fit/rational_data.h"
+#include "alta/model/model.h"
 
-namespace alta::rational {
+namespace alta::fit {
 
 struct RationalFitOptions {
   std::string fitter = "rational-ls";
@@ -59,4 +59,4 @@ bool is_rational_fitter(const std::string& name);
 // Throws UsageError for bad options, DataError for data they cannot fit.
 model::Model fit_rational(RationalData& data, const RationalFitOptions& options);
 
-}  // namespace alta::rational
+}  // namespace alta::fit
