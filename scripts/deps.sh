@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev coinor-libipopt-dev coinor-libclp-dev libcgal-dev libflann-dev
   libopenexr-dev libcapnp-dev capnproto libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 time hyperfine bsdutils groff-base man-db glslang-tools octave
+  python3 time hyperfine bsdutils groff-base man-db glslang-tools octave clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -62,9 +62,8 @@ foreach(language glsl matlab)
 endforeach()
 
 # Every tracked C++ file as .clang-format writes it (tests/format/check.sh,
-# which skips .clang-format-ignore's files). Off until the tree has been
-# reformatted: today most files drift.
-option(ALTA_CHECK_FORMAT "Test that every C++ file is formatted as .clang-format says" OFF)
+# which skips .clang-format-ignore's files).
+option(ALTA_CHECK_FORMAT "Test that every C++ file is formatted as .clang-format says" ON)
 find_program(ALTA_CLANG_FORMAT clang-format)
 if(ALTA_CHECK_FORMAT)
   if(NOT ALTA_CLANG_FORMAT)

@@ -12,14 +12,13 @@
 // (the lower edges of MERL's bins). Cells where wi or wo is below the horizon
 // hold -1, as in MERL's files. Raw numbers are value / scale, with MERL's
 // scales 1/1500, 1.15/1500, 1.66/1500, so that raw * scale is the value.
-#include <CLI/CLI.hpp>
-
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <array>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -88,12 +87,19 @@ int main(int argc, char** argv) {
   CLI::App app("Write a full-size MERL BRDF binary file of Lambert + Beckmann (ALTA's form)",
                "alta-bench-make-merl");
   app.add_option("output", o.output, "The MERL file to write ('-' for stdout)")->required();
-  app.add_option("--kd", o.kd, "Lambert albedo per channel")->delimiter(',')->expected(3)
-      ->type_name("R,G,B")->capture_default_str();
-  app.add_option("--ks", o.ks, "Beckmann weight per channel")->delimiter(',')->expected(3)
-      ->type_name("R,G,B")->capture_default_str();
+  app.add_option("--kd", o.kd, "Lambert albedo per channel")
+      ->delimiter(',')
+      ->expected(3)
+      ->type_name("R,G,B")
+      ->capture_default_str();
+  app.add_option("--ks", o.ks, "Beckmann weight per channel")
+      ->delimiter(',')
+      ->expected(3)
+      ->type_name("R,G,B")
+      ->capture_default_str();
   app.add_option("--alpha", o.alpha, "Beckmann roughness, shared by the channels")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   std::vector<double> raw(3 * kCells);
@@ -115,8 +121,8 @@ int main(int argc, char** argv) {
                               -d[0] * std::sin(th) + d[2] * std::cos(th)};
         const double ih = wi[0] * h[0] + wi[1] * h[1] + wi[2] * h[2];
         const double wo_z = 2 * ih * h[2] - wi[2];
-        const std::size_t cell = static_cast<std::size_t>(k) + std::size_t{kPhiD} * j +
-                                 std::size_t{kPhiD} * kThetaD * i;
+        const std::size_t cell =
+            static_cast<std::size_t>(k) + std::size_t{kPhiD} * j + std::size_t{kPhiD} * kThetaD * i;
         const bool below = wi[2] <= 0 || wo_z <= 0;
         if (!below) ++valid;
         for (int c = 0; c < 3; ++c) raw[c * kCells + cell] = below ? -1.0 : f[c] / kScale[c];
@@ -141,13 +147,14 @@ int main(int argc, char** argv) {
       return 73;
     }
   } else if (::isatty(1)) {
-    std::fprintf(stderr, "alta-bench-make-merl: error: refusing to write binary data to a "
-                         "terminal; redirect it or name a file\n");
+    std::fprintf(stderr,
+                 "alta-bench-make-merl: error: refusing to write binary data to a "
+                 "terminal; redirect it or name a file\n");
     return 73;
   }
   if (!write_all(fd, bytes.data(), bytes.size()) || (!to_stdout && ::close(fd) != 0)) {
-    std::fprintf(stderr, "alta-bench-make-merl: error: cannot write '%s': %s\n",
-                 o.output.c_str(), std::strerror(errno));
+    std::fprintf(stderr, "alta-bench-make-merl: error: cannot write '%s': %s\n", o.output.c_str(),
+                 std::strerror(errno));
     return 74;
   }
 

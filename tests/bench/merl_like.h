@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "alta/io/alta_data_reader.h"
 #include "alta/fit/rational_data.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/stream/sink.h"
 
 namespace alta_bench {

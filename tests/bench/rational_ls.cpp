@@ -7,9 +7,9 @@
 //
 // It prints the fit's figures and this process's peak RSS. Time the whole
 // process with hyperfine or /usr/bin/time -v (the synthesis takes a few ms).
-#include <CLI/CLI.hpp>
 #include <sys/resource.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
                         : gram == "moments" ? alta::fit::GramMethod::kMoments
                                             : alta::fit::GramMethod::kAuto;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto data = o.input.empty() ? alta_bench::synthesize(o.samples, o.channels)
-                                      : alta_bench::read(o.input);
+    const auto data =
+        o.input.empty() ? alta_bench::synthesize(o.samples, o.channels) : alta_bench::read(o.input);
     const double prepare =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto r = alta::fit::fit_least_squares(data, o.fit);
@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &usage);
     std::printf("data: %zu samples, %d coordinates, %d channels (%.3f s to prepare)\n",
                 data.count(), data.dim_in(), data.channels(), prepare);
-    std::printf("fit: %s, np %d, nq %d, %d threads\n", basis.c_str(),
-                r.function.numerator_terms(), r.function.denominator_terms(), o.fit.threads);
+    std::printf("fit: %s, np %d, nq %d, %d threads\n", basis.c_str(), r.function.numerator_terms(),
+                r.function.denominator_terms(), o.fit.threads);
     std::printf("time %.3f s, passes %d, iterations %d (reweighting %d, refinement %d)\n",
                 s.seconds, s.passes, s.iterations, s.reweighting_iterations,
                 s.refinement_iterations);

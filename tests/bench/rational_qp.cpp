@@ -84,14 +84,12 @@ int main(int argc, char** argv) {
     alta::fit::RationalData data =
         merl ? alta_bench::synthesize(samples, channels) : alta_bench::read(input);
     if (dt >= 0) data.make_intervals(dt, alta::fit::IntervalWidth::kAbsolute);
-    if (dt_relative >= 0)
-      data.make_intervals(dt_relative, alta::fit::IntervalWidth::kRelative);
+    if (dt_relative >= 0) data.make_intervals(dt_relative, alta::fit::IntervalWidth::kRelative);
     std::printf("data: %zu samples, %d coordinates, %d channels, intervals %s\n", data.count(),
                 data.dim_in(), data.channels(), data.has_intervals() ? "yes" : "no");
     std::vector<alta::fit::QpBackend> backends;
     if (backend == "all")
-      backends.assign(alta::fit::all_qp_backends().begin(),
-                      alta::fit::all_qp_backends().end());
+      backends.assign(alta::fit::all_qp_backends().begin(), alta::fit::all_qp_backends().end());
     else
       backends.push_back(alta::fit::parse_qp_backend(backend));
     for (alta::fit::QpBackend b : backends) {

@@ -22,8 +22,8 @@
 #include <sstream>
 
 #include "alta/error.h"
-#include "alta/io/number_format.h"
 #include "alta/export/matlab.h"
+#include "alta/io/number_format.h"
 #include "alta/model/model.h"
 #include "rational_models.h"
 
@@ -69,15 +69,15 @@ std::string find_octave() {
   return "";
 }
 
-#define OCTAVE_OR_SKIP(octave)                                                              \
-  const std::string octave = find_octave();                                                \
-  if (octave.empty()) {                                                                    \
-    if (std::getenv("CI") && *std::getenv("CI"))                                           \
-      GTEST_FAIL() << "octave-cli is not on PATH: CI needs GNU Octave to check the "       \
-                      "Octave/MATLAB export (the Debian package octave; scripts/deps.sh "  \
-                      "installs it)";                                                      \
-    GTEST_SKIP() << "octave-cli is not on PATH (apt-get install octave, or "               \
-                    "scripts/deps.sh): the exported functions are not run";                \
+#define OCTAVE_OR_SKIP(octave)                                                            \
+  const std::string octave = find_octave();                                               \
+  if (octave.empty()) {                                                                   \
+    if (std::getenv("CI") && *std::getenv("CI"))                                          \
+      GTEST_FAIL() << "octave-cli is not on PATH: CI needs GNU Octave to check the "      \
+                      "Octave/MATLAB export (the Debian package octave; scripts/deps.sh " \
+                      "installs it)";                                                     \
+    GTEST_SKIP() << "octave-cli is not on PATH (apt-get install octave, or "              \
+                    "scripts/deps.sh): the exported functions are not run";               \
   }
 
 using Pair = std::array<double, 6>;  // V then L
@@ -122,9 +122,9 @@ std::vector<Pair> test_directions(unsigned seed) {
   }
   for (int i = 0; i < 50; ++i) {
     const auto l = direction(i % 5 == 0 ? 1 : 0);
-    add(l, l);                                           // retro-reflection
-    add({-l[0], -l[1], l[2]}, l);                        // mirror: h = n
-    add({-l[0], -l[1], -l[2]}, l);                       // V = -L
+    add(l, l);                      // retro-reflection
+    add({-l[0], -l[1], l[2]}, l);   // mirror: h = n
+    add({-l[0], -l[1], -l[2]}, l);  // V = -L
   }
   add({0, 0, 1}, {0, 0, 1});
   add({1, 0, 0}, {-1, 0, 0});
@@ -198,18 +198,20 @@ Model with_values(const std::string& expression, int channels,
 // numbers.
 std::vector<Case> branch_cases() {
   std::vector<Case> c;
-  c.push_back({"sgd, shadowing clamped to 0 and exp overflowing",
-               with_values("sgd", 3, {{"c", {1e4}}, {"k", {1}}, {"lambda", {0.7}},
-                                      {"theta0", {1.2}}})});
-  c.push_back({"sgd, lambda = 0 with exp overflowing",
-               with_values("sgd", 3, {{"c", {1e4}}, {"k", {1}}, {"lambda", {0}},
-                                      {"theta0", {0.2}}})});
+  c.push_back(
+      {"sgd, shadowing clamped to 0 and exp overflowing",
+       with_values("sgd", 3, {{"c", {1e4}}, {"k", {1}}, {"lambda", {0.7}}, {"theta0", {1.2}}})});
+  c.push_back(
+      {"sgd, lambda = 0 with exp overflowing",
+       with_values("sgd", 3, {{"c", {1e4}}, {"k", {1}}, {"lambda", {0}}, {"theta0", {0.2}}})});
   c.push_back({"sgd, negative lambda: shadowing clamped to 1",
                with_values("sgd", 1, {{"c", {3}}, {"k", {1.5}}, {"lambda", {-0.4}}})});
   c.push_back({"disney, roughness below the 0.001 floor, clearcoat a >= 1",
                with_values("disney", 3,
-                           {{"roughness", {0.02}}, {"clearcoatGloss", {-10}},
-                            {"clearcoat", {0.8}}, {"anisotropic", {0.9}}})});
+                           {{"roughness", {0.02}},
+                            {"clearcoatGloss", {-10}},
+                            {"clearcoat", {0.8}},
+                            {"anisotropic", {0.9}}})});
   c.push_back({"walter, rough and smooth",
                with_values("lambert*walter + ggx*walter", 2,
                            {{"walter.alpha", {3}}, {"walter_2.alpha", {0.05}}})});
@@ -237,9 +239,9 @@ std::vector<Case> multi_term_cases() {
         "lambert + ggx*schlick*smith-ggx + beckmann*fresnel*v-cavity + ward + blinn*walter + "
         "cook-torrance + beckmann*retro-schlick",
         3);
-    m.set_shared("ggx.alpha", false);     // per channel: no shared shape
-    m.set_shared("schlick.f0", true);     // shared: evaluated once
-    m.set_shared("blinn.ks", true);       // past the shape cache
+    m.set_shared("ggx.alpha", false);  // per channel: no shared shape
+    m.set_shared("schlick.f0", true);  // shared: evaluated once
+    m.set_shared("blinn.ks", true);    // past the shape cache
     m.set_shared("beckmann_2.alpha", false);
     m.parameter("cook-torrance.m").fixed = true;
     m.relayout();
@@ -292,26 +294,35 @@ std::vector<std::vector<double>> run_in_octave(const std::string& octave,
   for (std::size_t i = 0; i < cases.size(); ++i) {
     alta::exporter::MatlabOptions options;
     options.name = "alta_m" + std::to_string(i);
-    std::ofstream(dir / (options.name + ".m")) << alta::exporter::export_matlab(cases[i].model, options);
+    std::ofstream(dir / (options.name + ".m"))
+        << alta::exporter::export_matlab(cases[i].model, options);
     names += "'" + options.name + "', ";
   }
   // The driver refuses results that are complex, of another class or shape:
   // a translation must not lean on Octave's automatic conversions.
-  std::ofstream(dir / "driver.m") << "addpath('" + dir.path() + "');\n"
-      "fid = fopen('" + dir / "dirs.bin" + "', 'r');\n"
-      "D = fread(fid, [6, Inf], 'double')';\n"
-      "fclose(fid);\n"
-      "names = {" + names + "};\n"
-      "for i = 1:numel(names)\n"
-      "  rho = feval(names{i}, D(:, 1:3), D(:, 4:6));\n"
-      "  if ~isreal(rho) || ~isa(rho, 'double') || size(rho, 1) ~= size(D, 1)\n"
-      "    fprintf(2, '%s: a complex, non-double or misshapen result\\n', names{i});\n"
-      "    exit(3);\n"
-      "  end\n"
-      "  fid = fopen(['" + dir.path() + "/', names{i}, '.out'], 'w');\n"
-      "  fwrite(fid, rho', 'double');\n"
-      "  fclose(fid);\n"
-      "end\n";
+  std::ofstream(dir / "driver.m")
+      << "addpath('" + dir.path() +
+             "');\n"
+             "fid = fopen('" +
+             dir / "dirs.bin" +
+             "', 'r');\n"
+             "D = fread(fid, [6, Inf], 'double')';\n"
+             "fclose(fid);\n"
+             "names = {" +
+             names +
+             "};\n"
+             "for i = 1:numel(names)\n"
+             "  rho = feval(names{i}, D(:, 1:3), D(:, 4:6));\n"
+             "  if ~isreal(rho) || ~isa(rho, 'double') || size(rho, 1) ~= size(D, 1)\n"
+             "    fprintf(2, '%s: a complex, non-double or misshapen result\\n', names{i});\n"
+             "    exit(3);\n"
+             "  end\n"
+             "  fid = fopen(['" +
+             dir.path() +
+             "/', names{i}, '.out'], 'w');\n"
+             "  fwrite(fid, rho', 'double');\n"
+             "  fclose(fid);\n"
+             "end\n";
   // --no-history: Octave 7 reports an error on exit when it cannot save it.
   const std::string log = dir / "octave.log";
   const std::string command = "'" + octave + "' --norc --no-history --quiet --no-window-system '" +
@@ -356,8 +367,8 @@ Comparison compare(const Model& m, const std::vector<Pair>& dirs, const std::vec
         rel = std::fabs(a - b) / std::max(std::fabs(a), std::fabs(b));
       if (!(rel <= kTolerance) && reported++ < 3) {
         const auto& d = dirs[i];
-        ADD_FAILURE() << what << ": channel " << k << " at V = (" << d[0] << ", " << d[1]
-                      << ", " << d[2] << "), L = (" << d[3] << ", " << d[4] << ", " << d[5]
+        ADD_FAILURE() << what << ": channel " << k << " at V = (" << d[0] << ", " << d[1] << ", "
+                      << d[2] << "), L = (" << d[3] << ", " << d[4] << ", " << d[5]
                       << "): Model::evaluate " << a << ", Octave " << b << " (relative " << rel
                       << ")";
       }
@@ -388,9 +399,10 @@ void check_cases(const std::string& octave, const std::vector<Case>& cases,
     }
     worst = std::max(worst, r.worst);
   }
-  std::printf("[ figures  ] Octave export, %s: %zu models at %zu direction pairs, %zu of them "
-              "to the last bit; max relative difference %g (%s)\n",
-              title.c_str(), cases.size(), dirs.size(), exact, worst, worst_case.c_str());
+  std::printf(
+      "[ figures  ] Octave export, %s: %zu models at %zu direction pairs, %zu of them "
+      "to the last bit; max relative difference %g (%s)\n",
+      title.c_str(), cases.size(), dirs.size(), exact, worst, worst_case.c_str());
 }
 
 TEST(ExportMatlab, EveryComponentAgreesWithModelInOctave) {
@@ -471,10 +483,20 @@ TEST(ExportMatlab, FunctionFileNamesItselfAndEveryParameterValue) {
 
 TEST(ExportMatlab, FunctionNameMustBeAnIdentifier) {
   const Model m = Model::parse("lambert", 1);
-  const std::vector<std::string> bad_names = {
-      "",          "1brdf",     "my-brdf",      "brdf.m",       "_brdf",
-      "end",       "function",  "alta_geometry", "alta_rows",   "alta_lambert",
-      "alta_cavity", "alta_v_cavity", "lambert_kd", std::string(64, 'a')};
+  const std::vector<std::string> bad_names = {"",
+                                              "1brdf",
+                                              "my-brdf",
+                                              "brdf.m",
+                                              "_brdf",
+                                              "end",
+                                              "function",
+                                              "alta_geometry",
+                                              "alta_rows",
+                                              "alta_lambert",
+                                              "alta_cavity",
+                                              "alta_v_cavity",
+                                              "lambert_kd",
+                                              std::string(64, 'a')};
   for (const std::string& bad : bad_names) {
     alta::exporter::MatlabOptions options;
     options.name = bad;
@@ -515,9 +537,9 @@ TEST(ExportMatlab, RationalModelsAgreeWithModelInOctave) {
   OCTAVE_OR_SKIP(octave);
   std::vector<Case> cases;
   for (auto& m : alta_test::directional_rational_models())
-    cases.push_back({m.expression() + " of " +
-                         std::string(alta::param::name(m.rational()->parametrization)),
-                     m});
+    cases.push_back(
+        {m.expression() + " of " + std::string(alta::param::name(m.rational()->parametrization)),
+         m});
   check_cases(octave, cases, "rational functions");
 }
 

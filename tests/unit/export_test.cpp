@@ -2,9 +2,6 @@
 // exported C++ header (with g++) and the GLSL (with glslangValidator, and as
 // C++ through a small vec3 shim), run them at random pairs of directions and
 // compare with Model::evaluate.
-#include "alta/export/cpp.h"
-#include "alta/export/glsl.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,6 +13,8 @@
 #include <sstream>
 
 #include "alta/error.h"
+#include "alta/export/cpp.h"
+#include "alta/export/glsl.h"
 #include "alta/model/model.h"
 #include "rational_models.h"
 
@@ -40,9 +39,7 @@ class TempDir {
   std::string path_;
 };
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void write_file(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -182,9 +179,10 @@ std::vector<std::vector<double>> run_cpp_exports(const std::vector<Model>& model
   main += "  return 0;\n}\n";
   write_file(dir.file("main.cpp"), main);
   std::string log;
-  const int rc = run("cd '" + dir.file("") + "' && g++ -std=c++17 -Wall -Wextra -Werror -pedantic " +
-                         "-O1 -o prog main.cpp && ./prog > values.txt",
-                     dir, &log);
+  const int rc =
+      run("cd '" + dir.file("") + "' && g++ -std=c++17 -Wall -Wextra -Werror -pedantic " +
+              "-O1 -o prog main.cpp && ./prog > values.txt",
+          dir, &log);
   EXPECT_EQ(rc, 0) << log;
   std::vector<std::vector<double>> out;
   std::istringstream lines(read_file(dir.file("values.txt")));
@@ -213,8 +211,7 @@ TEST(ExportCpp, HeaderIsSelfContainedAndNamesEveryParameter) {
 }
 
 TEST(ExportCpp, CompiledHeaderAgreesWithModel) {
-  const std::vector<Model> models = {rgb_lambert_beckmann(), rgb_ggx_schlick_smith(),
-                                     gray_blinn()};
+  const std::vector<Model> models = {rgb_lambert_beckmann(), rgb_ggx_schlick_smith(), gray_blinn()};
   const auto dirs = random_directions(200, 1);
   const auto values = run_cpp_exports(models, dirs);
   for (std::size_t i = 0; i < models.size(); ++i) {
@@ -302,7 +299,8 @@ std::vector<std::vector<double>> run_glsl_as_cpp(const std::vector<std::string>&
   main += "#undef float\n" + directions_literal(dirs);
   main += std::string("int main() {\n  using glsl::vec3;\n  const bool turned = ") +
           (turned ? "true" : "false") + ";\n";
-  main += R"(  const double a = turned ? 0.5235987755982988 : 0.0, b = turned ? 0.3490658503988659 : 0.0;
+  main +=
+      R"(  const double a = turned ? 0.5235987755982988 : 0.0, b = turned ? 0.3490658503988659 : 0.0;
   const vec3 X(std::cos(a), std::sin(a), 0.0);
   const vec3 Y(-std::sin(a) * std::cos(b), std::cos(a) * std::cos(b), std::sin(b));
   const vec3 N(std::sin(a) * std::sin(b), -std::cos(a) * std::sin(b), std::cos(b));
@@ -337,19 +335,19 @@ std::vector<std::array<double, 6>> degenerate_directions() {
   const double z = std::sqrt(1.0 - 1e-12);
   return {
       {0, 0, 1, 0, 0, 1},
-      {0.36, 0.48, 0.8, 0.36, 0.48, 0.8},            // retro-reflection: K = N
-      {-0.36, -0.48, 0.8, 0.36, 0.48, 0.8},          // mirror: H = N
-      {-0.6, 0, 0.8, 0.6, 0, 0.8},                   // mirror along x
-      {0.36, 0.48, 0.8, -0.36, -0.48, -0.8},         // V = -L
-      {0.6, 0.8, 0, -0.6, -0.8, 0},                  // V = -L, both grazing
-      {1, 0, 0, 0.36, 0.48, 0.8},                    // V grazing
-      {0.36, 0.48, 0.8, 0, 1, 0},                    // L grazing
-      {0, 1, 0, 0, 1, 0},                            // both grazing, V = L: K undefined
-      {0.36, 0.48, -0.8, 0.36, 0.48, 0.8},           // K undefined
-      {0, 0.6, -0.8, 0.8, 0, 0.6},                   // K below the horizon
-      {0.36, 0.48, -0.8, -0.6, 0, -0.8},             // both below
-      {z, 0, 1e-6, 0.36, 0.48, 0.8},                 // V a millionth above grazing
-      {0.36, 0.48, 0.8, 0, -z, 1e-6},                // L a millionth above grazing
+      {0.36, 0.48, 0.8, 0.36, 0.48, 0.8},                    // retro-reflection: K = N
+      {-0.36, -0.48, 0.8, 0.36, 0.48, 0.8},                  // mirror: H = N
+      {-0.6, 0, 0.8, 0.6, 0, 0.8},                           // mirror along x
+      {0.36, 0.48, 0.8, -0.36, -0.48, -0.8},                 // V = -L
+      {0.6, 0.8, 0, -0.6, -0.8, 0},                          // V = -L, both grazing
+      {1, 0, 0, 0.36, 0.48, 0.8},                            // V grazing
+      {0.36, 0.48, 0.8, 0, 1, 0},                            // L grazing
+      {0, 1, 0, 0, 1, 0},                                    // both grazing, V = L: K undefined
+      {0.36, 0.48, -0.8, 0.36, 0.48, 0.8},                   // K undefined
+      {0, 0.6, -0.8, 0.8, 0, 0.6},                           // K below the horizon
+      {0.36, 0.48, -0.8, -0.6, 0, -0.8},                     // both below
+      {z, 0, 1e-6, 0.36, 0.48, 0.8},                         // V a millionth above grazing
+      {0.36, 0.48, 0.8, 0, -z, 1e-6},                        // L a millionth above grazing
       {0, 0, 1.0000000000000002, 0, 0, 1.0000000000000002},  // cosines past 1
   };
 }
@@ -371,12 +369,13 @@ std::vector<double> channels_of(const Model& m, const std::vector<double>& rgb) 
 void expect_valid_glsl(const std::string& prelude, const std::string& shader,
                        const std::string& what) {
   TempDir dir;
-  write_file(dir.file("brdf.frag"),
-             "#version 330\n" + prelude + shader +
-                 "out vec4 color;\nvoid main() {\n  vec3 n = vec3(0.0, 0.0, 1.0);\n"
-                 "  vec3 l = normalize(vec3(0.3, 0.2, 0.9));\n"
-                 "  vec3 v = normalize(vec3(-0.3, 0.1, 0.8));\n"
-                 "  color = vec4(BRDF(l, v, n, vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)), 1.0);\n}\n");
+  write_file(
+      dir.file("brdf.frag"),
+      "#version 330\n" + prelude + shader +
+          "out vec4 color;\nvoid main() {\n  vec3 n = vec3(0.0, 0.0, 1.0);\n"
+          "  vec3 l = normalize(vec3(0.3, 0.2, 0.9));\n"
+          "  vec3 v = normalize(vec3(-0.3, 0.1, 0.8));\n"
+          "  color = vec4(BRDF(l, v, n, vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)), 1.0);\n}\n");
   std::string log;
   const int rc = run("glslangValidator '" + dir.file("brdf.frag") + "'", dir, &log);
   EXPECT_EQ(rc, 0) << what << ":\n" << log << "\n" << read_file(dir.file("brdf.frag"));
@@ -481,8 +480,7 @@ GlslProgram checked_glsl(const Model& m, bool explorer) {
     EXPECT_EQ(p[0], "float");
     const double lo = std::stod(p[2]), hi = std::stod(p[3]), def = std::stod(p[4]);
     EXPECT_TRUE(std::isfinite(lo) && std::isfinite(hi) && lo <= def && def <= hi) << p[1];
-    for (const std::string& n : {p[2], p[3], p[4]})
-      EXPECT_NE(n.find('.'), std::string::npos) << n;
+    for (const std::string& n : {p[2], p[3], p[4]}) EXPECT_NE(n.find('.'), std::string::npos) << n;
     decl += "uniform float " + p[1] + ";\n";
     values += "const double " + p[1] + " = " + p[4] + ";\n";
   }
@@ -645,8 +643,8 @@ std::vector<Model> mixed_models() {
     models.push_back(std::move(m));
   }
   {
-    Model m = Model::parse(
-        "lambert + sgd + retro-beckmann*schlick + ashikhmin-shirley-aniso*fresnel", 3);
+    Model m =
+        Model::parse("lambert + sgd + retro-beckmann*schlick + ashikhmin-shirley-aniso*fresnel", 3);
     m.parameter("kd").values = {0.1, 0.08, 0.05};
     m.parameter("rhoS").values = {0.2, 0.3, 0.4};
     m.relayout();
@@ -688,11 +686,10 @@ TEST(ExportGlsl, ExplorerFileHasEveryFreeParameterAndCompiles) {
 // in a model (Model::from_terms): the export names it.
 struct UnregisteredLobe : alta::model::ComponentOf<UnregisteredLobe> {
   static const alta::model::ComponentInfo& info_of() {
-    static const alta::model::ComponentInfo info{
-        "unregistered-lobe",
-        alta::model::ComponentKind::kLobe,
-        {{"ks", 0.5, 0.0, 1.0, true, "scale"}},
-        "ks"};
+    static const alta::model::ComponentInfo info{"unregistered-lobe",
+                                                 alta::model::ComponentKind::kLobe,
+                                                 {{"ks", 0.5, 0.0, 1.0, true, "scale"}},
+                                                 "ks"};
     return info;
   }
   template <class T>
@@ -747,8 +744,9 @@ TEST(ExportCpp, RationalModelOfUnknownCoordinatesEvaluatesThem) {
   const std::vector<std::array<double, 2>> points{{0.1, 0.2}, {-0.4, 1.9}, {2.5, -1.0}};
   std::string main = "#include <cstdio>\n#include \"m.h\"\nint main() {\n";
   for (const auto& u : points)
-    main += "  { const double u[2] = {" + number(u[0]) + ", " + number(u[1]) +
-            "}; for (double x : alta_export::evaluate_coordinates(u)) std::printf(\"%.17g \", x); }\n";
+    main +=
+        "  { const double u[2] = {" + number(u[0]) + ", " + number(u[1]) +
+        "}; for (double x : alta_export::evaluate_coordinates(u)) std::printf(\"%.17g \", x); }\n";
   write_file(dir.file("main.cpp"), main + "  return 0;\n}\n");
   std::string log;
   ASSERT_EQ(run("cd '" + dir.file("") + "' && g++ -std=c++17 -Wall -Wextra -Werror -pedantic -O1 " +

@@ -846,7 +846,7 @@ TEST(ModelComponentModels, SharpLobesKeepTheirPrecisionNextToTheNormal) {
       const double th = std::pow(10.0, -7 + 5.3 * u(rng)), ph = 2 * M_PI * u(rng);
       const double tl = 0.1 + 0.9 * u(rng), pl = 2 * M_PI * u(rng);
       const double h[3] = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
-      double d[6] = {0, 0, 0, std::sin(tl) * std::cos(pl), std::sin(tl) * std::sin(pl),
+      double d[6] = {0,           0, 0, std::sin(tl) * std::cos(pl), std::sin(tl) * std::sin(pl),
                      std::cos(tl)};
       const double lh = d[3] * h[0] + d[4] * h[1] + d[5] * h[2];
       for (int k = 0; k < 3; ++k) d[k] = 2 * lh * h[k] - d[3 + k];

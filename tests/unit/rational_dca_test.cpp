@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data_reader.h"
 #include "alta/fit/dca.h"
 #include "alta/fit/least_squares.h"
 #include "alta/fit/vertical_segments.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/stream/sink.h"
 #include "rational_test_data.h"
 #include "test_util.h"

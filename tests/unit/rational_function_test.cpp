@@ -1,4 +1,6 @@
 // Bases, rational functions and rational data (alta::rational).
+#include "alta/rational/rational_function.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -7,9 +9,8 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/rational/basis.h"
 #include "alta/fit/rational_data.h"
-#include "alta/rational/rational_function.h"
+#include "alta/rational/basis.h"
 #include "alta/stream/reader.h"
 #include "alta/stream/writer.h"
 #include "test_util.h"
@@ -49,12 +50,18 @@ TEST(RationalBasis, LegendreMatchesClosedForms) {
   const auto closed = [](int n, double x) {
     const double x2 = x * x;
     switch (n) {
-      case 0: return 1.0;
-      case 1: return x;
-      case 2: return (3 * x2 - 1) / 2;
-      case 3: return (5 * x2 - 3) * x / 2;
-      case 4: return (35 * x2 * x2 - 30 * x2 + 3) / 8;
-      default: return ((63 * x2 - 70) * x2 + 15) * x / 8;
+      case 0:
+        return 1.0;
+      case 1:
+        return x;
+      case 2:
+        return (3 * x2 - 1) / 2;
+      case 3:
+        return (5 * x2 - 3) * x / 2;
+      case 4:
+        return (35 * x2 * x2 - 30 * x2 + 3) / 8;
+      default:
+        return ((63 * x2 - 70) * x2 + 15) * x / 8;
     }
   };
   double v[6];
@@ -70,12 +77,18 @@ TEST(RationalBasis, ChebyshevMatchesClosedForms) {
   const auto closed = [](int n, double x) {
     const double x2 = x * x;
     switch (n) {
-      case 0: return 1.0;
-      case 1: return x;
-      case 2: return 2 * x2 - 1;
-      case 3: return (4 * x2 - 3) * x;
-      case 4: return 8 * x2 * x2 - 8 * x2 + 1;
-      default: return ((16 * x2 - 20) * x2 + 5) * x;
+      case 0:
+        return 1.0;
+      case 1:
+        return x;
+      case 2:
+        return 2 * x2 - 1;
+      case 3:
+        return (4 * x2 - 3) * x;
+      case 4:
+        return 8 * x2 * x2 - 8 * x2 + 1;
+      default:
+        return ((16 * x2 - 20) * x2 + 5) * x;
     }
   };
   double v[6];
@@ -161,7 +174,8 @@ TEST(RationalBasis, TermsAreProductsOfTheOneDimensionalPolynomials) {
       for (int j = 0; j < 120; ++j) {
         const auto e = f.exponents(j);
         const double want = one_d[0][e[0]] * one_d[1][e[1]] * one_d[2][e[2]];
-        EXPECT_NEAR(values[static_cast<std::size_t>(j)], want, 1e-15 * std::max(1.0, std::abs(want)))
+        EXPECT_NEAR(values[static_cast<std::size_t>(j)], want,
+                    1e-15 * std::max(1.0, std::abs(want)))
             << name(basis) << " term " << j;
       }
     }

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data_reader.h"
 #include "alta/fit/least_squares.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/stream/sink.h"
 #include "rational_test_data.h"
 #include "test_util.h"
@@ -105,8 +105,8 @@ RationalFunction known_function(Basis basis, const std::vector<double>& points, 
   stream::SampleBlock b(3, channels, false);
   const std::vector<double> zero(static_cast<std::size_t>(channels), 0.0);
   for (std::size_t i = 0; i < points.size(); i += 3) b.push_back(&points[i], zero.data());
-  RationalFunction f = function_for_data(
-      RationalData::from_samples(unknown_input(3, channels), b), basis, np, nq);
+  RationalFunction f =
+      function_for_data(RationalData::from_samples(unknown_input(3, channels), b), basis, np, nq);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int c = 0; c < channels; ++c) {
@@ -117,8 +117,8 @@ RationalFunction known_function(Basis basis, const std::vector<double>& points, 
   return f;
 }
 
-RationalData sample(const RationalFunction& f, const std::vector<double>& points,
-                    double noise = 0, unsigned seed = 5) {
+RationalData sample(const RationalFunction& f, const std::vector<double>& points, double noise = 0,
+                    unsigned seed = 5) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0, 1);
   stream::SampleBlock b(3, f.channels(), false);
@@ -176,8 +176,10 @@ TEST(RationalLeastSquares, EndsAtTheTrueOptimumNotAtTheReweightingsFixedPoint) {
   for (int k = 0; k < 14; ++k)
     for (double h : {-1e-5, 1e-5}) {
       RationalFunction g = r.function;
-      if (k < 10) g.numerator(0)[k] += h;
-      else if (k > 10) g.denominator(0)[k - 10] += h;
+      if (k < 10)
+        g.numerator(0)[k] += h;
+      else if (k > 10)
+        g.denominator(0)[k - 10] += h;
       LeastSquaresOptions none = o;
       none.max_iterations = 0;
       const auto s = refine_least_squares(g, data, none);
@@ -191,8 +193,7 @@ TEST(RationalLeastSquares, EndsAtTheTrueOptimumNotAtTheReweightingsFixedPoint) {
   EXPECT_TRUE(s.converged) << s.termination;
   EXPECT_NEAR(s.rss, r.summary.rss, 1e-9 * r.summary.rss);
   EXPECT_EQ(start.denominator(0)[0], 1);
-  for (int i = 0; i < 10; ++i)
-    EXPECT_NEAR(start.numerator(0)[i], r.function.numerator(0)[i], 1e-6);
+  for (int i = 0; i < 10; ++i) EXPECT_NEAR(start.numerator(0)[i], r.function.numerator(0)[i], 1e-6);
 }
 
 TEST(RationalLeastSquares, TheNumberOfThreadsDoesNotChangeABit) {
@@ -210,7 +211,8 @@ TEST(RationalLeastSquares, TheNumberOfThreadsDoesNotChangeABit) {
     const auto r = fit_least_squares(data, o);
     EXPECT_EQ(r.summary.rss, one.summary.rss) << threads;
     EXPECT_EQ(r.summary.iterations, one.summary.iterations);
-    for (int i = 0; i < 20; ++i) EXPECT_EQ(r.function.numerator(0)[i], one.function.numerator(0)[i]);
+    for (int i = 0; i < 20; ++i)
+      EXPECT_EQ(r.function.numerator(0)[i], one.function.numerator(0)[i]);
     for (int j = 0; j < 10; ++j)
       EXPECT_EQ(r.function.denominator(0)[j], one.function.denominator(0)[j]);
   }

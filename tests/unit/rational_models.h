@@ -41,12 +41,11 @@ inline std::vector<alta::model::Model> directional_rational_models() {
   using P = alta::param::Parametrization;
   std::vector<alta::model::Model> models;
   unsigned seed = 7;
-  for (P p : {P::kRusinThTdPd, P::kRusinThPhTdPd, P::kRusinThTd, P::kIsotropicTvTlDphi,
-              P::kCartesian})
+  for (P p :
+       {P::kRusinThTdPd, P::kRusinThPhTdPd, P::kRusinThTd, P::kIsotropicTvTlDphi, P::kCartesian})
     for (auto basis : alta::rational::all_bases())
       models.push_back(rational_model(p, basis, 3, alta::param::dimension(p), seed++));
-  models.push_back(
-      rational_model(P::kRusinThTdPd, alta::rational::Basis::kLegendre, 1, 3, seed++));
+  models.push_back(rational_model(P::kRusinThTdPd, alta::rational::Basis::kLegendre, 1, 3, seed++));
   return models;
 }
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data_reader.h"
 #include "alta/fit/qp.h"
 #include "alta/fit/vertical_segments.h"
+#include "alta/io/alta_data_reader.h"
 #include "alta/stream/sink.h"
 #include "rational_test_data.h"
 #include "test_util.h"
@@ -324,8 +324,8 @@ RationalData known_rational(int np, int nq, double dt, std::size_t count = 400) 
     const double zero = 0;
     b.push_back(in, &zero);
   }
-  RationalFunction truth = function_for_data(
-      RationalData::from_samples(unknown_input(2, 1), b), Basis::kChebyshev, np, nq);
+  RationalFunction truth = function_for_data(RationalData::from_samples(unknown_input(2, 1), b),
+                                             Basis::kChebyshev, np, nq);
   std::uniform_real_distribution<double> coefficient(-1, 1);
   for (double& a : truth.numerator(0)) a = coefficient(rng);
   for (double& q : truth.denominator(0)) q = 0.4 / nq * coefficient(rng);

@@ -4,9 +4,9 @@
 
 #include <string>
 
+#include "alta/fit/rational_data.h"
 #include "alta/io/alta_data_reader.h"
 #include "alta/param/parametrization.h"
-#include "alta/fit/rational_data.h"
 #include "alta/stream/sink.h"
 #include "test_util.h"
 

@@ -24,12 +24,8 @@ class TempFile {
     ::rmdir(dir_.c_str());
   }
   const std::string& path() const { return path_; }
-  int open_for_writing() const {
-    return ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  }
-  void write(const std::string& bytes) const {
-    std::ofstream(path_, std::ios::binary) << bytes;
-  }
+  int open_for_writing() const { return ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644); }
+  void write(const std::string& bytes) const { std::ofstream(path_, std::ios::binary) << bytes; }
   std::string read() const {
     std::ifstream in(path_, std::ios::binary);
     std::stringstream s;
@@ -41,6 +37,8 @@ class TempFile {
   std::string dir_, path_;
 };
 
-inline std::string test_data(const std::string& name) { return std::string(ALTA_TEST_DATA) + "/" + name; }
+inline std::string test_data(const std::string& name) {
+  return std::string(ALTA_TEST_DATA) + "/" + name;
+}
 
 }  // namespace alta::test

@@ -10,8 +10,10 @@ struct Options {
 };
 
 void add_options(CLI::App& app, Options& o) {
-  app.add_option("--min", o.min, "Lower bounds of the inputs, comma-separated, in the data's "
-                 "own coordinates")->type_name("X,...");
+  app.add_option("--min", o.min,
+                 "Lower bounds of the inputs, comma-separated, in the data's "
+                 "own coordinates")
+      ->type_name("X,...");
   app.add_option("--max", o.max, "Upper bounds of the inputs")->type_name("X,...");
   app.add_option("--ymin", o.ymin, "Lower bounds of the values, one per channel")
       ->type_name("Y,...");
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   Options options;
   add_options(tool.app(), options);
   // ClipOptions' fields, as its messages name them.
-  tool.set_field_names({{"min", "--min"}, {"max", "--max"}, {"ymin", "--ymin"}, {"ymax", "--ymax"}});
+  tool.set_field_names(
+      {{"min", "--min"}, {"max", "--max"}, {"ymin", "--ymin"}, {"ymax", "--ymax"}});
   return tool.run(argc, argv, [&] { run(tool, options); });
 }

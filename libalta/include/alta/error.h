@@ -22,9 +22,7 @@ using FieldNames = std::map<std::string, std::string, std::less<>>;
 
 // The mark of a field's name inside a message (two control characters
 // around the name, which no message holds otherwise).
-inline std::string field(std::string_view name) {
-  return "\x1e" + std::string(name) + "\x1f";
-}
+inline std::string field(std::string_view name) { return "\x1e" + std::string(name) + "\x1f"; }
 
 // text with every field mark replaced by the field's name in names, or by
 // the field's own name where names has none.

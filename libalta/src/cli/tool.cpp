@@ -23,9 +23,9 @@ namespace {
 
 // Quotes an argument so that a shell would read it back as one word.
 std::string shell_quote(const std::string& arg) {
-  if (!arg.empty() && arg.find_first_not_of(
-                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
-                          "-_./,:=+@%") == std::string::npos)
+  if (!arg.empty() &&
+      arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                            "-_./,:=+@%") == std::string::npos)
     return arg;
   std::string q = "'";
   for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -41,7 +41,9 @@ std::string basename_of(const char* argv0) {
 }  // namespace
 
 Tool::Tool(std::string name, std::string summary, InputKind input, OutputKind output)
-    : name_(std::move(name)), app_(std::move(summary), name_), input_kind_(input),
+    : name_(std::move(name)),
+      app_(std::move(summary), name_),
+      input_kind_(input),
       output_kind_(output) {
   app_.set_version_flag("--version", name_ + " (alta) " + library_version() + "\nlibalta " +
                                          library_version() + "\nstream format " +
@@ -51,8 +53,9 @@ Tool::Tool(std::string name, std::string summary, InputKind input, OutputKind ou
   app_.add_option("-o,--output", output_path_,
                   "Write to FILE instead of standard output (replaced only on success)")
       ->type_name("FILE");
-  app_.footer("Exit status: 0 success, 64 bad usage, 65 bad data, 66 cannot open input, "
-              "73 cannot create output, 74 read/write error, 70 internal error. See alta(7).");
+  app_.footer(
+      "Exit status: 0 success, 64 bad usage, 65 bad data, 66 cannot open input, "
+      "73 cannot create output, 74 read/write error, 70 internal error. See alta(7).");
 }
 
 Tool::~Tool() { discard_output(); }
@@ -173,7 +176,6 @@ std::unique_ptr<stream::SampleSink> Tool::with_history(stream::SampleSink& next)
   return std::make_unique<stream::HistoryStamp>(command_line_, next);
 }
 
-
 void Tool::verbose(const std::string& message) const {
   if (verbosity_ == 0) return;
   clear_progress();
@@ -220,7 +222,8 @@ void Tool::finish_output() {
   writer_.reset();
   if (output_fd_ < 0) {
     // Nothing was written; stdout may still hold what a text tool printed.
-    if (std::fflush(stdout) != 0) throw IoError(std::string("cannot write stdout: ") + std::strerror(errno));
+    if (std::fflush(stdout) != 0)
+      throw IoError(std::string("cannot write stdout: ") + std::strerror(errno));
     return;
   }
   const int fd = output_fd_;
@@ -237,7 +240,8 @@ void Tool::finish_output() {
       const int err = errno;
       ::unlink(temp_path_.c_str());
       temp_path_.clear();
-      throw CannotCreateError("cannot create " + in_quotes(output_path_) + ": " + std::strerror(err));
+      throw CannotCreateError("cannot create " + in_quotes(output_path_) + ": " +
+                              std::strerror(err));
     }
     temp_path_.clear();
   }
@@ -271,7 +275,8 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
     // Infinities are kept (--max inf,0.8,inf leaves a coordinate
     // unbounded); NaN compares false with everything and bounds nothing.
     if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || std::isnan(v))
-      throw UsageError("invalid number " + in_quotes(item) + " in " + option + " " + in_quotes(text));
+      throw UsageError("invalid number " + in_quotes(item) + " in " + option + " " +
+                       in_quotes(text));
     out.push_back(v);
     start = comma + 1;
   }
@@ -280,6 +285,5 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
                      " values; the data has " + std::to_string(expected) + " dimensions");
   return out;
 }
-
 
 }  // namespace alta::cli

@@ -48,7 +48,8 @@ void ClipFilter::append(const SampleView& v) {
   for (std::size_t i = 0; i < v.count; ++i) {
     const double* x = v.input(i);
     const double* y = v.value(i);
-    if (inside(x, din, options_.min, options_.max) && inside(y, dout, options_.ymin, options_.ymax)) {
+    if (inside(x, din, options_.min, options_.max) &&
+        inside(y, dout, options_.ymin, options_.ymax)) {
       block_.push_back(x, y, v.has_bounds() ? v.lower.data() + i * dout : nullptr,
                        v.has_bounds() ? v.upper.data() + i * dout : nullptr);
       ++kept_;

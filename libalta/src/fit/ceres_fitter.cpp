@@ -126,7 +126,9 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   model::FitSummary s;
   s.fitter = "ceres";
   s.metric = name(options.metric);
-  s.termination = summary.message + " (" + std::to_string(summary.num_jacobian_evaluations) + " Jacobian, " + std::to_string(summary.num_residual_evaluations) + " residual evaluations)";
+  s.termination = summary.message + " (" + std::to_string(summary.num_jacobian_evaluations) +
+                  " Jacobian, " + std::to_string(summary.num_residual_evaluations) +
+                  " residual evaluations)";
   s.converged = summary.termination_type == ceres::CONVERGENCE;
   s.iterations = static_cast<int>(summary.iterations.size()) - 1;
   s.initial_cost = 2 * summary.initial_cost;  // Ceres reports half the sum of squares

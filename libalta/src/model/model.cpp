@@ -53,7 +53,8 @@ void label(std::vector<Term>& terms) {
 }  // namespace
 
 Model Model::parse(const std::string& expression, int channels) {
-  if (util::trim(expression).empty()) throw UsageError("the model is empty; try " + field("model") + " 'lambert + beckmann'");
+  if (util::trim(expression).empty())
+    throw UsageError("the model is empty; try " + field("model") + " 'lambert + beckmann'");
   std::vector<Term> terms;
   for (const std::string& term_text : split(expression, '+')) {
     if (term_text.empty())
@@ -64,8 +65,8 @@ Model Model::parse(const std::string& expression, int channels) {
     for (const std::string& name : split(term_text, '*')) {
       const Component* c = find_component(name);
       if (!c)
-        throw UsageError("unknown model component " + in_quotes(name) + "; known: " +
-                         known_components());
+        throw UsageError("unknown model component " + in_quotes(name) +
+                         "; known: " + known_components());
       auto inst = instantiate(c, channels);
       if (c->info().kind == ComponentKind::kLobe) {
         if (lobe)
@@ -271,8 +272,9 @@ void Model::check_reachable_from(param::Parametrization p, int dim_in) const {
   };
   if (!rational_) {
     if (!param::is_directional(p))
-      throw DataError("the data's parametrization is UNKNOWN_INPUT: a BRDF model needs "
-                      "directions");
+      throw DataError(
+          "the data's parametrization is UNKNOWN_INPUT: a BRDF model needs "
+          "directions");
     return;
   }
   const auto own = rational_->parametrization;

@@ -6,12 +6,11 @@
 #include <kj/io.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
-
-#include <algorithm>
-#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -225,13 +224,15 @@ Model rational_from_wire(alta::wire::RationalFunction::Reader in, int channels,
                     std::to_string(in.getDimIn()));
   const auto expect = [&](const char* field, std::size_t got, std::size_t want) {
     if (got != want)
-      throw DataError(where + ": the rational function's " + field + " has " +
-                      std::to_string(got) + " values, not " + std::to_string(want));
+      throw DataError(where + ": the rational function's " + field + " has " + std::to_string(got) +
+                      " values, not " + std::to_string(want));
   };
   expect("inputMin", in.getInputMin().size(), static_cast<std::size_t>(dim));
   expect("inputMax", in.getInputMax().size(), static_cast<std::size_t>(dim));
-  expect("numerator", in.getNumerator().size(), static_cast<std::size_t>(channels) * static_cast<std::size_t>(np));
-  expect("denominator", in.getDenominator().size(), static_cast<std::size_t>(channels) * static_cast<std::size_t>(nq));
+  expect("numerator", in.getNumerator().size(),
+         static_cast<std::size_t>(channels) * static_cast<std::size_t>(np));
+  expect("denominator", in.getDenominator().size(),
+         static_cast<std::size_t>(channels) * static_cast<std::size_t>(nq));
   rational::RationalFunction f;
   try {
     f = rational::RationalFunction(basis, dim, channels, np, nq, list(in.getInputMin()),
@@ -262,7 +263,9 @@ class StdinCopy {
   StdinCopy() {
     char name[] = "/tmp/alta-model-XXXXXX";
     const int fd = ::mkstemp(name);
-    if (fd < 0) throw CannotCreateError(std::string("cannot create a temporary file: ") + std::strerror(errno));
+    if (fd < 0)
+      throw CannotCreateError(std::string("cannot create a temporary file: ") +
+                              std::strerror(errno));
     path_ = name;
     io::InputFile in("-");
     std::vector<char> buf(1 << 16);
@@ -316,8 +319,7 @@ Model read_model(const std::string& path) {
     }
     if (guess == stream::ContentGuess::kAltaFunction) return read_alta_function(path);
     if (guess != stream::ContentGuess::kAltaStream)
-      throw DataError(probe.name() + " is not a model file: " +
-                      stream::describe_guess(guess));
+      throw DataError(probe.name() + " is not a model file: " + stream::describe_guess(guess));
   }
   stream::StreamReader reader(path);
   std::optional<Model> found;

@@ -55,9 +55,8 @@ Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
     const std::size_t na = a.available(), nb = b.available();
     if (na == 0 || nb == 0) {
       if (na != nb)
-        throw DataError((na ? rb.name() : ra.name()) + " ends after " +
-                        std::to_string(c.samples) + " samples, before " +
-                        (na ? ra.name() : rb.name()));
+        throw DataError((na ? rb.name() : ra.name()) + " ends after " + std::to_string(c.samples) +
+                        " samples, before " + (na ? ra.name() : rb.name()));
       break;
     }
     const std::size_t n = std::min(na, nb);
@@ -72,8 +71,8 @@ Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
         if (!(std::abs(xa[k] - xb[k]) <= options.position_tolerance * (1 + std::abs(xa[k]))))
           throw DataError("sample " + std::to_string(c.samples + i + 1) + " is at " +
                           io::format_double(xa[k]) + " in " + ra.name() + " but at " +
-                          io::format_double(xb[k]) + " in " + rb.name() +
-                          " (coordinate " + std::to_string(k) + "): the positions differ");
+                          io::format_double(xb[k]) + " in " + rb.name() + " (coordinate " +
+                          std::to_string(k) + "): the positions differ");
       const double* ya = a.view.value(a.at + i);
       const double* yb = b.view.value(b.at + i);
       const double cos_i = c.directional ? dirs[6 * i + 5] : 1.0;
@@ -128,7 +127,8 @@ double metric_value(const Comparison& c, const std::string& m) {
       throw DataError("the " + m + " metric needs directional data, not UNKNOWN_INPUT");
     return util::iequals(m, "log") ? c.log_rms : c.cosine;
   }
-  throw UsageError("unknown metric " + in_quotes(m) + "; known: l2, linf, rms, relative, log, cosine");
+  throw UsageError("unknown metric " + in_quotes(m) +
+                   "; known: l2, linf, rms, relative, log, cosine");
 }
 
 std::string format_comparison(const Comparison& c) {
@@ -147,12 +147,14 @@ std::string format_comparison(const Comparison& c) {
 }
 
 std::string comparison_json(const Comparison& c) {
-  std::string s = "{\"samples\": " + std::to_string(c.samples) + ", \"l2\": " + io::format_double(c.l2) +
+  std::string s = "{\"samples\": " + std::to_string(c.samples) +
+                  ", \"l2\": " + io::format_double(c.l2) +
                   ", \"linf\": " + io::format_double(c.linf) + ", \"rms\": [";
   for (std::size_t i = 0; i < c.rms.size(); ++i) s += (i ? ", " : "") + io::format_double(c.rms[i]);
   s += "], \"relative\": " + io::format_double(c.relative);
   if (c.directional)
-    s += ", \"log\": " + io::format_double(c.log_rms) + ", \"cosine\": " + io::format_double(c.cosine);
+    s += ", \"log\": " + io::format_double(c.log_rms) +
+         ", \"cosine\": " + io::format_double(c.cosine);
   return s + "}\n";
 }
 

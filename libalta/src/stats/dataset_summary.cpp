@@ -48,18 +48,22 @@ void Summarizer::append(const stream::SampleView& v) {
 
 namespace {
 
-std::string range_line(const std::string& label, double lo, double hi, const std::string& extra = "") {
+std::string range_line(const std::string& label, double lo, double hi,
+                       const std::string& extra = "") {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "  %-10s %24s %24s%s\n", label.c_str(), io::format_double(lo).c_str(),
-                io::format_double(hi).c_str(), extra.c_str());
+  std::snprintf(buf, sizeof buf, "  %-10s %24s %24s%s\n", label.c_str(),
+                io::format_double(lo).c_str(), io::format_double(hi).c_str(), extra.c_str());
   return buf;
 }
 
 std::string confidence_name(stream::Confidence c) {
   switch (c) {
-    case stream::Confidence::kNone: return "none";
-    case stream::Confidence::kSymmetric: return "symmetric intervals";
-    case stream::Confidence::kAsymmetric: return "lower and upper bounds";
+    case stream::Confidence::kNone:
+      return "none";
+    case stream::Confidence::kSymmetric:
+      return "symmetric intervals";
+    case stream::Confidence::kAsymmetric:
+      return "lower and upper bounds";
   }
   return "none";
 }
@@ -80,7 +84,8 @@ std::string format_summary(const DatasetSummary& s) {
   }
   out += "confidence:      " + confidence_name(h.confidence) + "\n";
   out += "samples:         " + std::to_string(s.count) + "\n";
-  if (s.negative_values) out += "negative:        " + std::to_string(s.negative_values) + " samples\n";
+  if (s.negative_values)
+    out += "negative:        " + std::to_string(s.negative_values) + " samples\n";
   if (s.count) {
     char head[256];
     std::snprintf(head, sizeof head, "  %-10s %24s %24s\n", "input", "min", "max");
@@ -96,8 +101,7 @@ std::string format_summary(const DatasetSummary& s) {
       out += range_line("y" + std::to_string(c), s.value_min[c], s.value_max[c], mean);
     }
   }
-  for (const auto& m : h.metadata)
-    out += "metadata:        " + m.key + " " + m.value + "\n";
+  for (const auto& m : h.metadata) out += "metadata:        " + m.key + " " + m.value + "\n";
   for (std::size_t i = 0; i < h.history.size(); ++i)
     out += "history " + std::to_string(i + 1) + ":       " + h.history[i] + "\n";
   return out;

@@ -17,7 +17,8 @@ struct ClipOptions {
 
 class ClipFilter : public stream::SampleSink {
  public:
-  ClipFilter(ClipOptions options, stream::SampleSink& next) : options_(std::move(options)), next_(next) {}
+  ClipFilter(ClipOptions options, stream::SampleSink& next)
+      : options_(std::move(options)), next_(next) {}
 
   // Throws UsageError when a bound's length does not match the data.
   void begin(const stream::Header& header) override;

@@ -11,9 +11,9 @@ namespace alta::filter {
 
 struct GridSpec {
   param::Parametrization parametrization = param::Parametrization::kRusinThTdPd;
-  std::vector<int> resolution;  // points per coordinate
-  std::vector<double> min, max; // inclusive ends per coordinate
-  bool merl = false;            // MERL's bins, above the horizon only
+  std::vector<int> resolution;        // points per coordinate
+  std::vector<double> min, max;       // inclusive ends per coordinate
+  bool merl = false;                  // MERL's bins, above the horizon only
   bool upper_hemisphere_only = true;  // drop positions whose directions are below
 
   // Throws UsageError when the lengths disagree with the parametrization or
