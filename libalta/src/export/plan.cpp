@@ -72,13 +72,11 @@ Plan plan_of(const model::Model& model) {
       if (seen.insert(info.name).second) plan.components.push_back(&info);
       Factor factor{&info, inst.label, index++, Evaluation::kPerChannel, {}, {}, {}};
       factor.arguments.resize(static_cast<std::size_t>(plan.channels));
-      // As Model's constructor decides which shapes it caches.
-      bool all_shared = true, others_shared = !inst.parameters.empty();
+      bool all_shared = true;
       for (std::size_t k = 0; k < inst.parameters.size(); ++k) {
         const model::Parameter& p = inst.parameters[k];
         factor.parameters.push_back(p.name);
         all_shared &= p.shared();
-        if (k > 0) others_shared &= p.shared();
         for (std::size_t v = 0; v < p.values.size(); ++v) {
           const int channel = p.shared() ? -1 : static_cast<int>(v);
           factor.values.push_back(
@@ -90,7 +88,7 @@ Plan plan_of(const model::Model& model) {
           factor.arguments[static_cast<std::size_t>(c)].push_back(
               parameter_identifier(inst.label, p.name, p.shared() ? -1 : c));
       }
-      if (factor.index < model::kMaxCachedShapes && info.scaled_by_first && others_shared)
+      if (model.caches_shape(factor.index))
         factor.evaluation = Evaluation::kScaledShape;
       else if (all_shared)
         factor.evaluation = Evaluation::kOnce;

@@ -83,6 +83,15 @@ class Model {
                 double* out) const;
   // Throws the DataError evaluate(p, ...) would, before any sample.
   void check_reachable_from(param::Parametrization p, int dim_in) const;
+  // Whether evaluate() computes the component at flat index `factor` (the
+  // factors of every term, in model order) once, on the first channel, as
+  // a shape scaled per channel by its first parameter: the component scales
+  // with its first parameter, every other one is shared, and it is among
+  // the first kMaxCachedShapes. Exports reproduce the same order of
+  // operations through this.
+  bool caches_shape(std::size_t factor) const {
+    return factor < kMaxCachedShapes && factor < scaled_shape_.size() && scaled_shape_[factor];
+  }
 
   ModelOrigin& origin() { return origin_; }
   const ModelOrigin& origin() const { return origin_; }
@@ -145,7 +154,7 @@ void Model::evaluate(const T* x, const Geometry& g, T* out) const {
           continue;
         }
         const T scale = src[0].slot >= 0 ? x[src[0].slot] : T(src[0].constant);
-        if (flat < kMaxCachedShapes && scaled_shape_[flat]) {
+        if (caches_shape(flat)) {
           if (c == 0) {
             p.set(0, T(1.0));
             for (std::size_t k = 1; k < n; ++k)
