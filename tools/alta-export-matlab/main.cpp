@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
                   "The function's name (default alta_brdf); write it to NAME.m, where Octave "
                   "and MATLAB look for it")
       ->type_name("NAME");
+  tool.set_field_names({{"name", "--name"}});
   return tool.run(argc, argv, [&] {
     // A bad name is a bad command line, whatever the model.
     options.validate();
