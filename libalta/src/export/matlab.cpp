@@ -92,7 +92,8 @@ bool has_matlab_translation(const std::string& component_name) {
 
 void MatlabOptions::validate() const {
   const std::string what = "the function name " + in_quotes(name);
-  if (name.empty()) throw UsageError("the function name is empty; try " + field("name") + " alta_brdf");
+  if (name.empty())
+    throw UsageError("the function name is empty; try " + field("name") + " alta_brdf");
   const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
   bool ok = letter(name[0]);
   for (char c : name) ok &= letter(c) || (c >= '0' && c <= '9') || c == '_';
