@@ -461,5 +461,17 @@ TEST(StatsCompare, FormatsAsJson) {
             "\"relative\": 0.125, \"log\": 3, \"cosine\": 1e-20}\n");
 }
 
+// JSON has no NaN: a figure that is not finite is null, and the object
+// stays valid JSON for jq or Python.
+TEST(StatsCompare, JsonWritesNullForFiguresThatAreNotFinite) {
+  Comparison c = crafted(true);
+  c.linf = std::numeric_limits<double>::quiet_NaN();
+  c.rms[1] = -std::numeric_limits<double>::quiet_NaN();
+  c.log_rms = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(comparison_json(c),
+            "{\"samples\": 4, \"l2\": 0.5, \"linf\": null, \"rms\": [0.5, null], "
+            "\"relative\": 0.125, \"log\": null, \"cosine\": 1e-20}\n");
+}
+
 }  // namespace
 }  // namespace alta::stats

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "alta/error.h"
+#include "alta/stats/residuals.h"
 
 namespace alta::fit {
 
@@ -26,26 +27,19 @@ void measure_interval_fit(const rational::RationalFunction& f, const RationalDat
   s.numerator_terms = f.numerator_terms();
   s.denominator_terms = f.denominator_terms();
   s.samples = data.count();
-  const auto channels = static_cast<std::size_t>(f.channels());
-  std::vector<double> out(channels);
-  double rss = 0, linf = 0;
-  std::uint64_t violated = 0;
+  std::vector<double> out(static_cast<std::size_t>(f.channels()));
+  stats::Residuals residuals(f.channels());
   for (std::size_t i = 0; i < data.count(); ++i) {
     f.evaluate(data.input(i), out.data());
-    const double* y = data.value(i);
-    for (std::size_t c = 0; c < channels; ++c) {
-      const double e = out[c] - y[c];
-      rss += e * e;
-      linf = std::isnan(e) || std::isnan(linf) ? std::nan("") : std::max(linf, std::abs(e));
-      // Written so that NaN counts as outside.
-      if (data.has_intervals() && !(out[c] >= data.lower(i)[c] && out[c] <= data.upper(i)[c]))
-        ++violated;
-    }
+    if (data.has_intervals())
+      residuals.add(out.data(), data.value(i), data.lower(i), data.upper(i));
+    else
+      residuals.add(out.data(), data.value(i));
   }
-  s.l2 = data.count() ? std::sqrt(rss / static_cast<double>(data.count())) : 0;
-  s.linf = linf;
-  s.violated_intervals = violated;
-  s.interpolates = data.has_intervals() && violated == 0;
+  s.l2 = residuals.l2();
+  s.linf = residuals.linf();
+  s.violated_intervals = residuals.intervals_violated();
+  s.interpolates = data.has_intervals() && s.violated_intervals == 0;
 }
 
 void check_term_counts(int numerator_terms, int denominator_terms) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "alta/error.h"
+#include "alta/stats/residuals.h"
 #include "fit/normal_equations.h"
 
 namespace alta::fit {
@@ -281,8 +282,7 @@ void measure(const rational::RationalFunction& f, const RationalData& data, int 
   const int t = std::clamp(threads, 1, NormalEquations::kLanes);
   const std::size_t blocks = data.block_count();
   struct Part {
-    double rss = 0, linf = 0;
-    std::uint64_t within = 0;
+    stats::Residuals residuals;
     std::vector<std::uint64_t> positive, negative;  // per channel: samples with q > 0, q <= 0
   };
   std::vector<Part> parts(blocks);
@@ -292,6 +292,7 @@ void measure(const rational::RationalFunction& f, const RationalData& data, int 
     for (std::size_t b = first; b < blocks; b += static_cast<std::size_t>(t)) {
       const stream::SampleView v = data.block(b);
       Part& part = parts[b];
+      part.residuals = stats::Residuals(f.channels());
       part.positive.assign(out.size(), 0);
       part.negative.assign(out.size(), 0);
       for (std::size_t i = 0; i < v.count; ++i) {
@@ -300,18 +301,11 @@ void measure(const rational::RationalFunction& f, const RationalData& data, int 
           out[c] /= q[c];
           ++(q[c] > 0 ? part.positive : part.negative)[c];
         }
-        const double* y = v.value(i);
-        for (int c = 0; c < f.channels(); ++c) {
-          const double e = out[static_cast<std::size_t>(c)] - y[c];
-          part.rss += e * e;
-          part.linf = std::isnan(e) ? e : std::max(part.linf, std::abs(e));
-          if (v.has_bounds()) {
-            const std::size_t k =
-                i * static_cast<std::size_t>(f.channels()) + static_cast<std::size_t>(c);
-            if (out[static_cast<std::size_t>(c)] >= v.lower[k] &&
-                out[static_cast<std::size_t>(c)] <= v.upper[k])
-              ++part.within;
-          }
+        if (v.has_bounds()) {
+          const std::size_t k = i * out.size();
+          part.residuals.add(out.data(), v.value(i), &v.lower[k], &v.upper[k]);
+        } else {
+          part.residuals.add(out.data(), v.value(i));
         }
       }
     }
@@ -321,25 +315,24 @@ void measure(const rational::RationalFunction& f, const RationalData& data, int 
     for (int k = 1; k < t; ++k) pool.emplace_back(run, static_cast<std::size_t>(k));
     run(0);
   }
-  s.rss = s.linf = 0;
-  s.within_intervals = 0;
   std::vector<std::uint64_t> positive(static_cast<std::size_t>(f.channels()), 0),
       negative(positive.size(), 0);
-  for (const Part& p : parts)
+  stats::Residuals residuals(f.channels());
+  for (const Part& p : parts) {
     for (std::size_t c = 0; c < p.positive.size(); ++c) {
       positive[c] += p.positive[c];
       negative[c] += p.negative[c];
     }
+    residuals.merge(p.residuals);
+  }
   s.denominator_sign_changes = 0;
   for (std::size_t c = 0; c < positive.size(); ++c)
     s.denominator_sign_changes += std::min(positive[c], negative[c]);
-  for (const Part& p : parts) {
-    s.rss += p.rss;
-    s.linf = std::isnan(p.linf) || std::isnan(s.linf) ? NAN : std::max(s.linf, p.linf);
-    s.within_intervals += p.within;
-  }
+  s.rss = residuals.sum_of_squares();
+  s.linf = residuals.linf();
+  s.within_intervals = residuals.intervals_checked() - residuals.intervals_violated();
   s.samples = data.count();
-  s.l2 = data.count() ? std::sqrt(s.rss / static_cast<double>(data.count())) : 0;
+  s.l2 = residuals.l2();
 }
 
 // Runs the stages on channel c of f, from f's coefficients (which it does

@@ -6,6 +6,7 @@
 #include "alta/error.h"
 #include "alta/io/number_format.h"
 #include "alta/param/parametrization.h"
+#include "alta/stats/residuals.h"
 #include "util/text.h"
 
 namespace alta::stats {
@@ -42,12 +43,12 @@ Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
                     " are in different parametrizations; convert one with alta-reparam");
   Comparison c;
   c.channels = ha.dim_out;
-  c.rms.assign(static_cast<std::size_t>(c.channels), 0.0);
   c.directional = param::is_directional(ha.parametrization);
   const double min_cos = std::cos(options.max_theta);
   const auto din = static_cast<std::size_t>(ha.dim_in);
   const auto dout = static_cast<std::size_t>(ha.dim_out);
-  double sum_sq = 0, sum_rel = 0, sum_log = 0, sum_cos = 0;
+  Residuals residuals(c.channels);
+  double sum_rel = 0, sum_log = 0, sum_cos = 0;
   std::uint64_t rel_count = 0;
   std::vector<double> dirs;
   Cursor a{ra, {}, 0, false}, b{rb, {}, 0, false};
@@ -77,14 +78,10 @@ Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
       const double* yb = b.view.value(b.at + i);
       const double cos_i = c.directional ? dirs[6 * i + 5] : 1.0;
       const bool in_cosine = c.directional && dirs[6 * i + 2] >= min_cos && cos_i >= min_cos;
-      double norm = 0, cos_norm = 0;
+      residuals.add(yb, ya);
+      double cos_norm = 0;
       for (std::size_t ch = 0; ch < dout; ++ch) {
         const double d = ya[ch] - yb[ch];
-        norm += d * d;
-        c.rms[ch] += d * d;
-        // A NaN difference stays in Linf as it does in the other figures
-        // (std::max would drop it), so that no tolerance accepts it.
-        if (!(std::abs(d) <= c.linf) && !std::isnan(c.linf)) c.linf = std::abs(d);
         if (ya[ch] != 0) {
           sum_rel += (d / ya[ch]) * (d / ya[ch]);
           ++rel_count;
@@ -95,7 +92,6 @@ Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
           cos_norm += d * cos_i * d * cos_i;
         }
       }
-      sum_sq += norm;
       if (in_cosine) {
         sum_cos += cos_norm;
         ++c.cosine_samples;
@@ -107,8 +103,9 @@ Comparison compare(stream::StreamReader& ra, stream::StreamReader& rb,
   }
   if (c.samples == 0) throw DataError("the datasets hold no sample to compare");
   const double ns = static_cast<double>(c.samples);
-  c.l2 = std::sqrt(sum_sq / ns);
-  for (auto& r : c.rms) r = std::sqrt(r / ns);
+  c.l2 = residuals.l2();
+  c.linf = residuals.linf();
+  for (int ch = 0; ch < c.channels; ++ch) c.rms.push_back(residuals.channel_rms(ch));
   c.relative = rel_count ? std::sqrt(sum_rel / static_cast<double>(rel_count)) : 0;
   if (c.directional) {
     c.log_rms = std::sqrt(sum_log / (ns * static_cast<double>(dout)));
@@ -146,15 +143,18 @@ std::string format_comparison(const Comparison& c) {
   return s;
 }
 
+namespace {
+// JSON has no NaN or infinity: a figure that is not finite is null.
+std::string json_number(double x) { return std::isfinite(x) ? io::format_double(x) : "null"; }
+}  // namespace
+
 std::string comparison_json(const Comparison& c) {
-  std::string s = "{\"samples\": " + std::to_string(c.samples) +
-                  ", \"l2\": " + io::format_double(c.l2) +
-                  ", \"linf\": " + io::format_double(c.linf) + ", \"rms\": [";
-  for (std::size_t i = 0; i < c.rms.size(); ++i) s += (i ? ", " : "") + io::format_double(c.rms[i]);
-  s += "], \"relative\": " + io::format_double(c.relative);
+  std::string s = "{\"samples\": " + std::to_string(c.samples) + ", \"l2\": " + json_number(c.l2) +
+                  ", \"linf\": " + json_number(c.linf) + ", \"rms\": [";
+  for (std::size_t i = 0; i < c.rms.size(); ++i) s += (i ? ", " : "") + json_number(c.rms[i]);
+  s += "], \"relative\": " + json_number(c.relative);
   if (c.directional)
-    s += ", \"log\": " + io::format_double(c.log_rms) +
-         ", \"cosine\": " + io::format_double(c.cosine);
+    s += ", \"log\": " + json_number(c.log_rms) + ", \"cosine\": " + json_number(c.cosine);
   return s + "}\n";
 }
 
