@@ -497,7 +497,7 @@ expect_error "#VS 2 lower bound above upper bound" 65 alta-read-text "line 3" \
   'alta-read-text "$T/in/bounds.alta" > /dev/null'
 expect_error "two datasets to one ALTA text file" 65 alta-write-text "more than one dataset" \
   'cat "$SMALL" "$SMALL" | alta-write-text'
-expect_error "bounds to ALTA binary data" 65 alta-write-text "confidence" \
+expect_error "bounds to ALTA binary data" 65 alta-write-text "write ALTA text (without --binary)" \
   'alta-read-text "$T/in/vs1.alta" | alta-write-text --binary > "$T/junk/vs1.bin"'
 expect_error "truncated ALTA binary data" 65 alta-read-text "truncated" \
   'head -c 1500 "$DATA/brdf_small_simu_two_layers_binary.alta" | alta-read-text > /dev/null'
@@ -752,6 +752,15 @@ expect_error "stdout full (alta-read-text)" 74 alta-read-text "No space left" \
   'alta-read-text "$GOLD" > /dev/full'
 expect_error "stdout full (alta-write-merl)" 74 alta-write-merl "No space left" \
   'alta-read-merl "$T/in/merl-zero.binary" | alta-write-merl > /dev/full'
+# Readers point at alta-reparam --list when a parametrization is unknown:
+# every name it lists (with its dimension) is one the ALTA text reader takes.
+expect_ok "alta-reparam --list names what the readers accept" '
+  alta-reparam --list | while read -r name dim; do
+    [ "$dim" -gt 0 ] || continue
+    { echo "#DIM $dim 1"; echo "#PARAM_IN $name"; printf "0.1 %.0s" $(seq "$dim"); echo 1; } \
+      > "$T/junk/list.alta"
+    alta-read-text "$T/junk/list.alta" | alta-info > /dev/null || exit 1
+  done'
 expect_error "stdout full (alta-reparam --list)" 74 alta-reparam "No space left" \
   'alta-reparam --list > /dev/full'
 for t in $TOOLS; do

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   Options options;
   tool.app().add_flag("--binary", options.binary,
                       "Write ALTA binary data (#FORMAT binary) instead of text");
+  tool.set_field_names({{"binary", "--binary"}});
   return tool.run(argc, argv, [&] {
     // Binary output is refused on a terminal like any binary format.
     if (options.binary) tool.set_output_kind(alta::cli::OutputKind::kBinary);

@@ -109,9 +109,8 @@ void AltaBinaryWriter::begin(const Header& header) {
   if (++datasets_ > 1)
     throw DataError("the stream holds more than one dataset, and an ALTA binary file holds one");
   if (header.has_bounds())
-    throw DataError(
-        "ALTA binary data cannot hold confidence intervals; write ALTA text "
-        "(alta-write-text without --binary) to keep them");
+    throw DataError("ALTA binary data cannot hold confidence intervals; write ALTA text (without " +
+                    field("binary") + ") to keep them");
   header_ = header;
   written_ = 0;
   if (header.sample_count) {

@@ -28,9 +28,11 @@ class AltaTextWriter : public stream::SampleSink {
 };
 
 // Writes one dataset as ALTA binary data. Binary files cannot hold
-// confidence intervals, so a dataset with bounds is refused. When the header
-// does not announce its sample count, samples are spooled to an unlinked
-// temporary file until the count is known, so memory stays bounded.
+// confidence intervals, so a dataset with bounds is refused; the message
+// names the setting that chose binary over text as field("binary"). When
+// the header does not announce its sample count, samples are spooled to an
+// unlinked temporary file until the count is known, so memory stays
+// bounded.
 class AltaBinaryWriter : public stream::SampleSink {
  public:
   explicit AltaBinaryWriter(int fd, std::string name = "stdout");
