@@ -832,6 +832,64 @@ expect_ok "-o FILE, success writes FILE" \
 rm -f "$T/o/ok.bin"
 check_no_output "-o FILE, success"
 
+# -o FILE as careful tools make it. A link planted under the temporary
+# name of earlier builds (FILE.tmp<PID>; exec keeps the shell's PID) is not
+# followed: the file it points to is untouched.
+mkdir -p "$T/safe"
+echo victim >"$T/safe/victim"
+expect_ok "-o FILE, a link planted under a guessable temporary name is not followed" \
+  'cd "$T/safe" && bash -c '"'"'ln -s victim "out.tmp$$" && exec alta-read-text -o out "$TXT"'"'"' &&
+   [ "$(cat victim)" = victim ] && alta-info out | grep -q "^samples: *29$"'
+rm -f "$T/safe/"*
+# FILE keeps its mode; a new FILE gets 0666 less the umask.
+echo old >"$T/safe/kept"
+chmod 640 "$T/safe/kept"
+expect_ok "-o FILE keeps FILE's mode" \
+  'alta-read-text -o "$T/safe/kept" "$TXT" && [ "$(stat -c %a "$T/safe/kept")" = 640 ] &&
+   (umask 027 && alta-read-text -o "$T/safe/new" "$TXT") && [ "$(stat -c %a "$T/safe/new")" = 640 ]'
+# FILE a symbolic link: the file it points to is replaced, the link kept;
+# a link to nothing is refused.
+echo old >"$T/safe/target"
+ln -s target "$T/safe/link"
+expect_ok "-o LINK replaces the link's target and keeps the link" \
+  'alta-read-text -o "$T/safe/link" "$TXT" && [ -L "$T/safe/link" ] &&
+   [ "$(readlink "$T/safe/link")" = target ] && alta-info "$T/safe/target" | grep -q "^samples: *29$"'
+ln -s nowhere "$T/safe/dangling"
+expect_error "-o naming a link to nothing" 73 alta-read-text "symbolic link" \
+  'alta-read-text -o "$T/safe/dangling" "$TXT"'
+# A tool ended by a signal removes its temporary file, and dies of the
+# signal. It reads a FIFO that holds its writer open, so it is mid-run. A
+# background job of a script starts with SIGINT ignored, which a tool
+# leaves as it finds it: python3 gives it the default disposition first.
+left_after_signal() {  # SIGNAL
+  rm -rf "$T/sig" && mkdir "$T/sig" && mkfifo "$T/sig/in"
+  (exec 7>"$T/sig/in"; head -c 2000 "$TXT" >&7; sleep 5) &
+  local feeder=$!
+  python3 -c 'import os, signal, sys
+for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP): signal.signal(s, signal.SIG_DFL)
+os.execvp(sys.argv[1], sys.argv[1:])' alta-read-text -o "$T/sig/out" "$T/sig/in" 2>/dev/null &
+  local tool=$!
+  for _ in $(seq 50); do
+    [ -n "$(cd "$T/sig" && ls -A | grep -v '^in$')" ] && break
+    sleep 0.1
+  done
+  kill -"$1" "$tool"
+  wait "$tool"
+  local status=$?
+  kill "$feeder" 2>/dev/null
+  wait "$feeder" 2>/dev/null
+  echo "status $status, left: $(cd "$T/sig" && ls -A | grep -v '^in$' | tr '\n' ' ')"
+}
+for sig in INT TERM HUP; do
+  got=$(left_after_signal "$sig")
+  want="status $((128 + $(kill -l "$sig"))), left: "
+  if [ "$got" = "$want" ]; then
+    pass "-o FILE, SIG$sig removes the temporary file"
+  else
+    fail "-o FILE, SIG$sig removes the temporary file" "got '$got', expected '$want'"
+  fi
+done
+
 echo
 echo "$passed passed, $failed failed"
 if [ "$failed" -gt 0 ]; then

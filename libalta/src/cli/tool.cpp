@@ -17,6 +17,7 @@
 
 #include "alta/error.h"
 #include "alta/version.h"
+#include "cli/output_file.h"
 
 namespace alta::cli {
 namespace {
@@ -141,24 +142,8 @@ int Tool::output_fd() {
     output_fd_ = 1;
     return output_fd_;
   }
-  struct stat st {};
-  if (::stat(output_path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    // A device or a FIFO (-o /dev/null) is written in place.
-    output_fd_ = ::open(output_path_.c_str(), O_WRONLY | O_CLOEXEC);
-    if (output_fd_ < 0)
-      throw CannotCreateError("cannot open " + in_quotes(output_path_) + ": " +
-                              std::strerror(errno));
-    return output_fd_;
-  }
-  // Written beside the target and renamed on success, so that a failed run
-  // never leaves a partial file under the name the user asked for.
-  temp_path_ = output_path_ + ".tmp" + std::to_string(::getpid());
-  output_fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (output_fd_ < 0) {
-    temp_path_.clear();
-    throw CannotCreateError("cannot create " + in_quotes(output_path_) + ": " +
-                            std::strerror(errno));
-  }
+  output_file_ = std::make_unique<OutputFile>(output_path_);
+  output_fd_ = output_file_->fd();
   return output_fd_;
 }
 
@@ -226,36 +211,19 @@ void Tool::finish_output() {
       throw IoError(std::string("cannot write stdout: ") + std::strerror(errno));
     return;
   }
-  const int fd = output_fd_;
   output_fd_ = -1;
-  if (::close(fd) != 0) {
-    const int err = errno;
-    if (!temp_path_.empty()) ::unlink(temp_path_.c_str());
-    temp_path_.clear();
-    throw IoError("cannot write " + (fd == 1 ? std::string("stdout") : in_quotes(output_path_)) +
-                  ": " + std::strerror(err));
+  if (output_file_) {
+    output_file_->commit();
+    return;
   }
-  if (!temp_path_.empty()) {
-    if (::rename(temp_path_.c_str(), output_path_.c_str()) != 0) {
-      const int err = errno;
-      ::unlink(temp_path_.c_str());
-      temp_path_.clear();
-      throw CannotCreateError("cannot create " + in_quotes(output_path_) + ": " +
-                              std::strerror(err));
-    }
-    temp_path_.clear();
-  }
+  if (::close(1) != 0) throw IoError(std::string("cannot write stdout: ") + std::strerror(errno));
 }
 
 void Tool::discard_output() {
   stamped_output_.reset();
   writer_.reset();
-  if (!temp_path_.empty()) {
-    if (output_fd_ >= 0) ::close(output_fd_);
-    output_fd_ = -1;
-    ::unlink(temp_path_.c_str());
-    temp_path_.clear();
-  }
+  if (output_file_) output_file_->discard();
+  output_fd_ = -1;
 }
 
 std::vector<double> parse_number_list(const std::string& option, const std::string& text,

@@ -33,6 +33,8 @@
 
 namespace alta::cli {
 
+class OutputFile;  // the file behind -o (src/cli/output_file.h)
+
 enum class InputKind {
   kNone,    // the tool reads nothing (generators)
   kStream,  // an alta stream; the file argument is optional, stdin by default
@@ -114,8 +116,8 @@ class Tool {
   InputKind input_kind_;
   OutputKind output_kind_;
   std::string input_path_ = "-";
-  std::string output_path_;  // empty: stdout
-  std::string temp_path_;
+  std::string output_path_;                  // empty: stdout
+  std::unique_ptr<OutputFile> output_file_;  // -o FILE, once opened
   int output_fd_ = -1;
   int verbosity_ = 0;
   bool quiet_ = false;
