@@ -50,7 +50,7 @@ _alta() {
       ;;
     alta-eval) opts="$common --grid --resolution --min --max" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;
-    alta-dump) opts="$common --text" ;;
+    alta-dump) opts="$common --text --close" ;;
     alta-export-cpp) opts="$common" ;;
     alta-export-glsl) opts="$common --explorer" ;;
     alta-export-matlab) opts="$common --name" ;;

@@ -8,7 +8,7 @@ $Cxx.namespace("alta::wire");
 
 const magic :UInt64 = 0x3141545341544c41;  # the bytes "ALTASTA1", little-endian
 const formatMajor :UInt16 = 1;
-const formatMinor :UInt16 = 1;  # 1.1: Model.rational, FitSummary l2 .. intervalsViolated
+const formatMinor :UInt16 = 2;  # 1.1: Model.rational, FitSummary l2 .. intervalsViolated; 1.2: Close
 
 struct Frame {
   union {
@@ -16,6 +16,7 @@ struct Frame {
     chunk @1 :Chunk;
     end @2 :End;
     model @3 :Model;
+    close @4 :Close;
   }
 }
 
@@ -81,6 +82,14 @@ struct Chunk {
 # the number of samples its chunks carried, is truncated.
 struct End {
   sampleCount @0 :UInt64;
+}
+
+# The last frame a tool writes, and only when it succeeds: every frame since
+# the previous Close (or the stream's start) is complete. A stream ends with
+# one; `cat a b` of two streams holds two.
+struct Close {
+  datasets @0 :UInt64;  # datasets since the previous Close
+  models @1 :UInt64;    # model frames since the previous Close
 }
 
 # A fitted or hand-written model: a sum of terms, each a lobe times factors

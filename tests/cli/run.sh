@@ -232,20 +232,23 @@ fi
 SMALL="$T/in/small.bin"
 export TXT GOLD TAPE SMALL
 mapfile -t ENDS < <(python3 "$T/frames.py" "$SMALL")
-if [ "${#ENDS[@]}" -lt 3 ]; then
-  echo "cli: the stream of $TXT has ${#ENDS[@]} frames; expected header, chunk(s), end" >&2
+if [ "${#ENDS[@]}" -lt 4 ]; then
+  echo "cli: the stream of $TXT has ${#ENDS[@]} frames; expected header, chunk(s), end, close" >&2
   exit 1
 fi
 size=$(wc -c <"$SMALL")
 head -c $((size - 5)) "$SMALL" >"$T/in/cut-bytes.bin"
 head -c "${ENDS[0]}" "$SMALL" >"$T/in/header-only.bin"
-head -c "${ENDS[${#ENDS[@]} - 2]}" "$SMALL" >"$T/in/no-end.bin"
+head -c "${ENDS[${#ENDS[@]} - 3]}" "$SMALL" >"$T/in/no-end.bin"
+# A whole dataset, without the Close its writer writes on success.
+head -c "${ENDS[${#ENDS[@]} - 2]}" "$SMALL" >"$T/in/no-close.bin"
 # The End frame's last word is its sample count (29): make it disagree.
-python3 - "$SMALL" "$T/in/bad-count.bin" <<'EOF' || exit 1
+python3 - "$SMALL" "$T/in/bad-count.bin" "${ENDS[${#ENDS[@]} - 2]}" <<'EOF' || exit 1
 import struct, sys
 b = bytearray(open(sys.argv[1], "rb").read())
-assert struct.unpack_from("<Q", b, len(b) - 8)[0] == 29, "End frame layout changed"
-struct.pack_into("<Q", b, len(b) - 8, 28)
+end = int(sys.argv[3])
+assert struct.unpack_from("<Q", b, end - 8)[0] == 29, "End frame layout changed"
+struct.pack_into("<Q", b, end - 8, 28)
 open(sys.argv[2], "wb").write(b)
 EOF
 # A dataset without its End, then a whole one.
@@ -258,7 +261,7 @@ python3 - "$SMALL" "$T/in" <<'EOF' || exit 1
 import struct, sys
 b = bytes(open(sys.argv[1], "rb").read())
 m = b.find(b"ALTASTA1")
-assert m > 0 and struct.unpack_from("<HHIH", b, m + 8) == (1, 1, 3, 2), "header layout changed"
+assert m > 0 and struct.unpack_from("<HHIH", b, m + 8) == (1, 2, 3, 2), "header layout changed"
 def patched(name, offset, fmt, value):
     c = bytearray(b)
     struct.pack_into(fmt, c, offset, value)
@@ -269,9 +272,9 @@ patched("kind.bin", m + 16, "<H", 99)
 patched("hdr-x.bin", m, "<Q", 0x3141545341544c42)
 EOF
 # Frames that are not datasets: a Model frame (union member 3, an empty
-# struct) and a frame of a kind this alta does not know (member 4).
+# struct) and a frame of a kind this alta does not know (member 5).
 printf '\x00\x00\x00\x00\x03\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x03\x00\x00\x00\x00\x00\x00\x00\xfc\xff\xff\xff\x00\x00\x00\x00' >"$T/in/model.bin"
-printf '\x00\x00\x00\x00\x03\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x04\x00\x00\x00\x00\x00\x00\x00\xfc\xff\xff\xff\x00\x00\x00\x00' >"$T/in/future.bin"
+printf '\x00\x00\x00\x00\x03\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x05\x00\x00\x00\x00\x00\x00\x00\xfc\xff\xff\xff\x00\x00\x00\x00' >"$T/in/future.bin"
 
 # MERL-layout files: the 12-byte header 90 90 180, then zeros (sparse).
 printf '\x5a\x00\x00\x00\x5a\x00\x00\x00\xb4\x00\x00\x00' >"$T/in/merl-header"
@@ -410,7 +413,7 @@ expect_error "unknown output kind in a header" 65 alta-info "output kind" \
 expect_error "wrong magic number names the problem" 65 alta-info "magic" \
   'alta-info "$T/in/hdr-x.bin"'
 expect_output "Model frames between datasets are skipped" "2" \
-  'cat "$SMALL" "$T/in/model.bin" "$SMALL" "$T/in/model.bin" | alta-info | grep -c "^samples: *29$"'
+  'cat "$SMALL" "$T/in/model.bin" "$SMALL" | alta-info | grep -c "^samples: *29$"'
 expect_output "a stream may start with Model frames" "samples:         29" \
   'cat "$T/in/model.bin" "$SMALL" | alta-info | grep "^samples:"'
 run 'cat "$SMALL" "$T/in/future.bin" "$SMALL" | alta-info | grep -c "^samples: *29$"'
@@ -544,6 +547,53 @@ for t in $MODEL_TOOLS; do
     "$T/in/lambrt.json: unknown model component 'lambrt'" \
     "$(model_cmd "$t" '"$T/in/lambrt.json"') > /dev/null"
 done
+# Model files are read once, so that FIFOs and process substitutions work;
+# one model per file, with its magic and its Close.
+cat "$T/in/lambert.model" "$T/in/lambert.model" >"$T/in/two.model"
+mapfile -t MODEL_ENDS < <(python3 "$T/frames.py" "$T/in/lambert.model")
+head -c "${MODEL_ENDS[0]}" "$T/in/lambert.model" >"$T/in/no-close.model"
+python3 - "$T/in/lambert.model" "$T/in/magic.model" <<'EOF' || exit 1
+import sys
+b = bytearray(open(sys.argv[1], "rb").read())
+m = b.find(b"ALTASTA1")
+assert m > 0, "model layout changed"
+b[m + 7] = ord("2")
+open(sys.argv[2], "wb").write(b)
+EOF
+for t in $MODEL_TOOLS; do
+  expect_ok "a model through a process substitution ($t)" \
+    "$(model_cmd "$t" '<(cat "$T/in/lambert.model")') > /dev/null"
+  expect_ok "a model from a FIFO ($t)" \
+    "rm -f \"\$T/junk/m.fifo\" && mkfifo \"\$T/junk/m.fifo\" &&
+     { cat \"\$T/in/lambert.model\" > \"\$T/junk/m.fifo\" & } &&
+     $(model_cmd "$t" '"$T/junk/m.fifo"') > /dev/null"
+  expect_error "two models in one model file ($t)" 65 "$t" "holds more than one model" \
+    "$(model_cmd "$t" '"$T/in/two.model"') > /dev/null"
+  expect_error "a model frame with the wrong magic ($t)" 65 "$t" "wrong magic number" \
+    "$(model_cmd "$t" '"$T/in/magic.model"') > /dev/null"
+  expect_error "a model file without its Close ($t)" 65 "$t" "without the closing frame" \
+    "$(model_cmd "$t" '"$T/in/no-close.model"') > /dev/null"
+done
+# A stream is read to its end: garbage or a second dataset after the one
+# compared, or after a filter's input, is an error at the pipe's end.
+expect_error "garbage after the stream compared (alta-compare)" 65 alta-compare \
+  "stdin is not an alta stream" 'cat "$SMALL" "$T/in/garbage.bin" | alta-compare "$SMALL" -'
+expect_error "a second dataset after the one compared (alta-compare)" 65 alta-compare \
+  "holds more than one dataset" 'cat "$SMALL" "$SMALL" | alta-compare "$SMALL" -'
+expect_error "both streams standard input (alta-compare)" 64 alta-compare \
+  "both streams are standard input" 'alta-compare - - < "$SMALL"'
+expect_error "garbage after a filter's input fails the pipe's end" 65 alta-info \
+  "without the closing frame" \
+  'cat "$SMALL" "$T/in/garbage.bin" | alta-reparam --to CARTESIAN 2>/dev/null | alta-info'
+expect_error "a whole dataset without its Close" 65 alta-info "ends after 1 complete dataset" \
+  'alta-info "$T/in/no-close.bin"'
+expect_error "an empty file name is not stdin (alta-info)" 66 alta-info "the file name is empty" \
+  "alta-info '' < \"\$SMALL\""
+expect_error "an empty file name is not stdin (alta-read-text)" 66 alta-read-text \
+  "the file name is empty" "alta-read-text '' < \"\$TXT\""
+expect_error "an empty file name is not stdin (alta-eval)" 66 alta-eval "the file name is empty" \
+  "alta-eval '' \"\$SMALL\" < \"\$T/in/lambert.model\""
+
 expect_error "stream of models where data is expected (alta-compare)" 65 alta-compare \
   "$T/in/lambert.model holds no dataset" 'alta-compare "$SMALL" "$T/in/lambert.model"'
 

@@ -92,6 +92,7 @@ void write_lambert(const std::string& path, double albedo) {
     w.begin(h);
     w.append(b.view());
     w.finish();
+    w.close();
   }
   ::close(fd);
 }

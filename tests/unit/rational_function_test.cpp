@@ -402,6 +402,7 @@ TEST(RationalData, ReadsDatasetsFromAStream) {
       }
       w.finish();
     }
+    w.close();
     ::close(fd);
   }
   stream::StreamReader in(file.path());

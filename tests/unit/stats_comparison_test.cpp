@@ -58,6 +58,7 @@ void write(const TempFile& f, const Header& h, const std::vector<std::vector<Sam
       }
       w.finish();
     }
+    w.close();
   }
   ::close(fd);
 }

@@ -139,6 +139,7 @@ TEST(StatsSummary, SummarizesAStream) {
       w.append_sample(&x, &y);
     }
     w.finish();
+    w.close();
     ::close(fd);
   }
   stream::StreamReader r(f.path());

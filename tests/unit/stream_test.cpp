@@ -48,8 +48,10 @@ SampleBlock ramp(std::size_t n, const Header& h) {
   return b;
 }
 
+// Writes the datasets, the last one finished unless finish_last is false,
+// and then the Close frame unless close is false (or the last is unfinished).
 void write_stream(const TempFile& f, const std::vector<std::pair<Header, SampleBlock>>& sets,
-                  bool finish_last = true) {
+                  bool finish_last = true, bool close = true) {
   int fd = f.open_for_writing();
   ASSERT_GE(fd, 0);
   {
@@ -59,6 +61,7 @@ void write_stream(const TempFile& f, const std::vector<std::pair<Header, SampleB
       w.append(sets[d].second.view());
       if (finish_last || d + 1 < sets.size()) w.finish();
     }
+    if (finish_last && close) w.close();
   }
   ::close(fd);
 }
@@ -164,8 +167,9 @@ TEST(Stream, ReportsACutFrameAsTruncated) {
 TEST(Stream, ReportsACountThatDisagrees) {
   TempFile f;
   Header h = rgb_header();
-  write_stream(f, {{h, ramp(5, h)}});
-  // The End frame is the file's last message; its last word is the count.
+  write_stream(f, {{h, ramp(5, h)}}, true, false);
+  // Without the Close, the End frame is the file's last message; its last
+  // word is the count.
   std::string bytes = f.read();
   ASSERT_EQ(bytes.substr(bytes.size() - 8), std::string("\x05\0\0\0\0\0\0\0", 8));
   bytes[bytes.size() - 8] = 6;
@@ -225,15 +229,26 @@ std::string raw_frame(std::uint16_t which) {
   return bytes;
 }
 
+std::string close_frame(std::uint64_t datasets, std::uint64_t models) {
+  capnp::MallocMessageBuilder m;
+  auto close = m.initRoot<alta::wire::Frame>().initClose();
+  close.setDatasets(datasets);
+  close.setModels(models);
+  auto words = capnp::messageToFlatArray(m);
+  return std::string(reinterpret_cast<const char*>(words.begin()), words.size() * 8);
+}
+
 TEST(Stream, SkipsModelFramesAndUnknownFramesWithAWarning) {
   TempFile f;
   Header h = rgb_header();
   auto b = ramp(10, h);
-  write_stream(f, {{h, b}});
+  write_stream(f, {{h, b}}, true, false);
   const std::string stream = f.read();
   // A model frame first (as in a model file), then between datasets a model
-  // frame and a frame of an unknown kind.
-  f.write(raw_frame(3) + stream + raw_frame(3) + raw_frame(9));
+  // frame and a frame of an unknown kind, and the Close. These model frames
+  // say format 0.0 (their fields are unset), older than the Close: it does
+  // not count them.
+  f.write(raw_frame(3) + stream + raw_frame(3) + raw_frame(9) + close_frame(1, 0));
   StreamReader r(f.path());
   std::vector<std::string> warnings;
   r.set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
@@ -241,8 +256,89 @@ TEST(Stream, SkipsModelFramesAndUnknownFramesWithAWarning) {
   EXPECT_EQ(copy_datasets(r, c), 1);
   EXPECT_EQ(r.models_skipped(), 2u);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("newer alta"), std::string::npos);
+  EXPECT_NE(warnings[0].find("newer alta"), std::string::npos) << warnings[0];
   EXPECT_EQ(c.datasets()[0].samples.values(), b.values());
+}
+
+// A stream ends with the Close frame its writer writes when it succeeds:
+// without it, even after complete datasets, the writer failed.
+TEST(Stream, AStreamWithoutItsCloseIsTruncated) {
+  TempFile f;
+  Header h = rgb_header();
+  write_stream(f, {{h, ramp(3, h)}, {h, ramp(4, h)}}, true, false);
+  expect_data_error(f.path(), "ends after 2 complete datasets without the closing frame");
+}
+
+// `cat a b` of two closed streams is one stream of their datasets.
+TEST(Stream, ConcatenatedStreamsReadAsOne) {
+  TempFile a, b;
+  Header h = rgb_header();
+  write_stream(a, {{h, ramp(3, h)}});
+  write_stream(b, {{h, ramp(5, h)}, {h, ramp(2, h)}});
+  a.write(a.read() + b.read());
+  const auto sets = read_all(a.path());
+  ASSERT_EQ(sets.size(), 3u);
+  EXPECT_EQ(sets[2].samples.size(), 2u);
+}
+
+// A stream of no dataset (a tool that had nothing to write) is its Close.
+TEST(Stream, ACloseAloneIsAnEmptyCompleteStream) {
+  TempFile f;
+  f.write(close_frame(0, 0));
+  EXPECT_TRUE(read_all(f.path()).empty());
+}
+
+// The Close counts what came before it: a dataset lost or added in between
+// is corruption; a Close inside a dataset is a truncation.
+TEST(Stream, ACloseThatMiscountsOrCutsADatasetIsRefused) {
+  TempFile f;
+  Header h = rgb_header();
+  write_stream(f, {{h, ramp(3, h)}}, true, false);
+  const std::string one = f.read();
+  f.write(one + close_frame(2, 0));
+  expect_data_error(f.path(), "its closing frame counts 2 datasets and 0 models, but 1 and 0");
+  write_stream(f, {{h, ramp(3, h)}}, false);
+  f.write(f.read() + close_frame(1, 0));
+  expect_data_error(f.path(), "closes inside a dataset");
+}
+
+// Bytes after a stream's Close are read as frames, and garbage is refused.
+TEST(Stream, GarbageAfterTheCloseIsRefused) {
+  TempFile f;
+  Header h = rgb_header();
+  write_stream(f, {{h, ramp(3, h)}});
+  f.write(f.read() + std::string(5, 'x'));
+  expect_data_error(f.path(), "ends inside a frame");
+  write_stream(f, {{h, ramp(3, h)}});
+  f.write(f.read() + std::string(64, '\x7f'));
+  expect_data_error(f.path(), "not an alta stream");
+}
+
+// Streams of format 1.1 and before have no Close: read as complete, with
+// a warning that says what cannot be known.
+TEST(Stream, AnOlderStreamWithoutCloseReadsWithAWarning) {
+  TempFile f;
+  capnp::MallocMessageBuilder m;
+  auto hdr = m.initRoot<alta::wire::Frame>().initHeader();
+  hdr.setMagic(alta::wire::MAGIC);
+  hdr.setFormatMajor(1);
+  hdr.setFormatMinor(1);
+  hdr.setParametrization("CARTESIAN");
+  hdr.setDimIn(6);
+  hdr.setDimOut(1);
+  capnp::MallocMessageBuilder e;
+  e.initRoot<alta::wire::Frame>().initEnd().setSampleCount(0);
+  auto hw = capnp::messageToFlatArray(m);
+  auto ew = capnp::messageToFlatArray(e);
+  f.write(std::string(reinterpret_cast<const char*>(hw.begin()), hw.size() * 8) +
+          std::string(reinterpret_cast<const char*>(ew.begin()), ew.size() * 8));
+  StreamReader r(f.path());
+  std::vector<std::string> warnings;
+  r.set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
+  SampleCollector c;
+  EXPECT_EQ(copy_datasets(r, c), 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("older than stream format 1.2"), std::string::npos) << warnings[0];
 }
 
 TEST(Stream, RejectsANewerMajorVersion) {

@@ -6,14 +6,16 @@
 int main(int argc, char** argv) {
   alta::cli::Tool tool("alta-dump", "Print every frame of a stream or model file as JSON or text",
                        alta::cli::InputKind::kStream, alta::cli::OutputKind::kText);
-  bool text = false;
+  bool text = false, close = false;
   tool.app().add_flag("--text", text,
                       "Cap'n Proto's text form instead of JSON (one frame per line)");
+  tool.app().add_flag("--close", close,
+                      "Print the Close frames too (each stream ends with one; checked either way)");
   return tool.run(argc, argv, [&] {
     alta::io::FdWriter out(tool.output_fd());
     alta::stream::dump_stream(
         tool.input_path(), text ? alta::stream::DumpFormat::kText : alta::stream::DumpFormat::kJson,
-        [&](const std::string& s) { out.write(s); });
+        close, [&](const std::string& s) { out.write(s); });
     out.flush();
   });
 }

@@ -204,6 +204,8 @@ void Tool::clear_progress() const {
 
 void Tool::finish_output() {
   stamped_output_.reset();
+  // The Close frame says the tool succeeded; a failed tool never writes it.
+  if (writer_) writer_->close();
   writer_.reset();
   if (output_fd_ < 0) {
     // Nothing was written; stdout may still hold what a text tool printed.

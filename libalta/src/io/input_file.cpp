@@ -12,7 +12,9 @@
 namespace alta::io {
 
 InputFile::InputFile(const std::string& path) : buffer_(std::size_t{1} << 20) {
-  if (path.empty() || path == "-") {
+  // An empty name is a mistake (an unset shell variable), not stdin.
+  if (path.empty()) throw NoInputError("cannot open '': the file name is empty");
+  if (path == "-") {
     name_ = "stdin";
   } else {
     name_ = path;

@@ -39,8 +39,7 @@ struct Block {
 
 }  // namespace
 
-Model read_alta_function(const std::string& path) {
-  io::InputFile in(path);
+Model read_alta_function(io::InputFile& in) {
   std::vector<Block> blocks;
   int channels = 0;
   std::string_view line;

@@ -2,14 +2,13 @@
 // blocks), read as models so that ALTA users can bring their fits.
 #pragma once
 
-#include <string>
-
 #include "alta/model/model.h"
+#include "io/input_file.h"
 
 namespace alta::model {
 
-// Reads the ALTA function file at path. Throws DataError for a block of a
-// function alta has no component for, naming it.
-Model read_alta_function(const std::string& path);
+// Reads an ALTA function file from in, from its first line. Throws
+// DataError for a block of a function alta has no component for, naming it.
+Model read_alta_function(io::InputFile& in);
 
 }  // namespace alta::model

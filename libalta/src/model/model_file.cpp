@@ -16,6 +16,7 @@
 
 #include "alta/error.h"
 #include "alta/stream/reader.h"
+#include "alta/stream/writer.h"
 #include "io/input_file.h"
 #include "model/alta_function.h"
 #include "stream/frames.h"
@@ -254,81 +255,53 @@ Model rational_from_wire(alta::wire::RationalFunction::Reader in, int channels,
 
 }  // namespace
 
-namespace {
-
-// Standard input, copied to an unlinked temporary file: a model file is
-// probed for its form before it is read, which a pipe cannot allow.
-class StdinCopy {
- public:
-  StdinCopy() {
-    char name[] = "/tmp/alta-model-XXXXXX";
-    const int fd = ::mkstemp(name);
-    if (fd < 0)
-      throw CannotCreateError(std::string("cannot create a temporary file: ") +
-                              std::strerror(errno));
-    path_ = name;
-    io::InputFile in("-");
-    std::vector<char> buf(1 << 16);
-    for (std::size_t n; (n = in.read(buf.data(), buf.size())) > 0;)
-      if (::write(fd, buf.data(), n) != static_cast<ssize_t>(n)) {
-        ::close(fd);
-        throw IoError(std::string("cannot write a temporary file: ") + std::strerror(errno));
-      }
-    ::close(fd);
-  }
-  ~StdinCopy() { ::unlink(path_.c_str()); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-}  // namespace
+// A model file is small (alta-fit's are kilobytes); more than this is a
+// dataset, not a model.
+constexpr std::size_t kMaxModelBytes = std::size_t{64} << 20;
 
 Model read_model(const std::string& path) {
-  if (path == "-") {
-    StdinCopy copy;
-    return read_model(copy.path());
+  // Opened and read once, so that a pipe, a FIFO or a process substitution
+  // (<(cat m.model)) reads as a regular file does: its form is guessed from
+  // its first bytes, which the reader then parses without reopening it.
+  io::InputFile in(path);
+  const auto guess = stream::guess_content(in.peek(4096));
+  if (guess == stream::ContentGuess::kAltaFunction) return read_alta_function(in);
+  if (guess != stream::ContentGuess::kJson && guess != stream::ContentGuess::kAltaStream)
+    throw DataError(in.name() + " is not a model file: " + stream::describe_guess(guess));
+  std::string all;
+  std::vector<char> buf(1 << 16);
+  for (std::size_t n; (n = in.read(buf.data(), buf.size())) > 0;) {
+    if (all.size() + n > kMaxModelBytes)
+      throw DataError(in.name() + " holds more than " + std::to_string(kMaxModelBytes >> 20) +
+                      " MiB, far more than a model; is it a dataset?");
+    all.append(buf.data(), n);
   }
-  std::string head;
-  {
-    io::InputFile probe(path);
-    head = std::string(probe.peek(4096));
-    const auto guess = stream::guess_content(head);
-    if (guess == stream::ContentGuess::kJson) {
-      std::string_view line;
-      // Read the whole (small) JSON file.
-      std::string all;
-      while (probe.next_line(line)) {
-        all.append(line);
-        all.push_back('\n');
-      }
-      capnp::JsonCodec codec;
-      capnp::MallocMessageBuilder message;
-      auto frame = message.initRoot<alta::wire::Frame>();
-      const std::string where = probe.name();
-      try {
-        codec.decode(kj::StringPtr(all.c_str()), frame);
-      } catch (const kj::Exception& e) {
-        // kj's own words are terse ("expected !exhausted()"); say where.
-        throw DataError(where + " is not a valid JSON model (" + e.getDescription().cStr() +
-                        "): check its brackets, commas and quotes");
-      }
-      if (!frame.isModel()) throw DataError(where + " is JSON but holds no \"model\"");
-      return from_wire(frame.getModel().asReader(), where);
+  if (guess == stream::ContentGuess::kJson) {
+    capnp::JsonCodec codec;
+    capnp::MallocMessageBuilder message;
+    auto frame = message.initRoot<alta::wire::Frame>();
+    try {
+      codec.decode(kj::StringPtr(all.c_str()), frame);
+    } catch (const kj::Exception& e) {
+      // kj's own words are terse ("expected !exhausted()"); say where.
+      throw DataError(in.name() + " is not a valid JSON model (" + e.getDescription().cStr() +
+                      "): check its brackets, commas and quotes");
     }
-    if (guess == stream::ContentGuess::kAltaFunction) return read_alta_function(path);
-    if (guess != stream::ContentGuess::kAltaStream)
-      throw DataError(probe.name() + " is not a model file: " + stream::describe_guess(guess));
+    if (!frame.isModel()) throw DataError(in.name() + " is JSON but holds no \"model\"");
+    return from_wire(frame.getModel().asReader(), in.name());
   }
-  stream::StreamReader reader(path);
+  stream::StreamReader reader(stream::StreamReader::Bytes{in.name(), all});
   std::optional<Model> found;
   reader.set_model_handler([&](const stream::ModelFrame& f) {
-    if (!found) found = from_wire(f.model, reader.name());
+    if (found)
+      throw DataError(reader.name() + " holds more than one model; a model file holds one");
+    if (f.model.getMagic() != alta::wire::MAGIC)
+      throw DataError(reader.name() + " is corrupt: its model frame has the wrong magic number");
+    found = from_wire(f.model, reader.name());
   });
   stream::Header h;
   stream::SampleView v;
-  while (!found && reader.next_dataset(h))
+  while (reader.next_dataset(h))
     while (reader.next_chunk(v)) {
     }
   if (!found) throw DataError(reader.name() + " holds no model; alta-fit writes one");
@@ -344,6 +317,8 @@ void write_model(const Model& m, int fd) {
   } catch (const kj::Exception& e) {
     throw IoError(std::string("cannot write the model: ") + e.getDescription().cStr());
   }
+  // A model file is a closed stream of one model frame.
+  stream::write_close(fd, 0, 1);
 }
 
 std::string model_to_json(const Model& m) {

@@ -8,12 +8,13 @@
 
 namespace alta::stream {
 
-void dump_stream(const std::string& path, DumpFormat format,
+void dump_stream(const std::string& path, DumpFormat format, bool with_close,
                  const std::function<void(const std::string&)>& out) {
   StreamReader reader(path);
   capnp::JsonCodec codec;
   reader.set_frame_observer([&](const RawFrame& raw) {
     const auto frame = raw.frame;
+    if (frame.isClose() && !with_close) return;
     if (format == DumpFormat::kJson) {
       out(std::string(codec.encode(frame).cStr()) + "\n");
     } else {

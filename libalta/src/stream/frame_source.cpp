@@ -17,22 +17,11 @@ namespace {
 
 std::string errno_text() { return std::strerror(errno); }
 
-class MappedSource : public FrameSource {
+// Messages cut from bytes that are all in memory at once.
+class ContiguousSource : public FrameSource {
  public:
-  MappedSource(int fd, std::size_t size, std::string name) : name_(std::move(name)), size_(size) {
-    if (size_ > 0) {
-      void* m = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
-      if (m == MAP_FAILED) throw IoError("cannot map " + in_quotes(name_) + ": " + errno_text());
-      base_ = static_cast<const unsigned char*>(m);
-      ::madvise(m, size_, MADV_SEQUENTIAL);
-    }
-  }
-  ~MappedSource() override {
-    if (base_) ::munmap(const_cast<unsigned char*>(base_), size_);
-  }
-
   kj::ArrayPtr<const capnp::word> next_message() override {
-    release_consumed();
+    consumed(offset_);
     if (offset_ == size_) return nullptr;
     const std::size_t avail = size_ - offset_;
     auto words = message_words(base_ + offset_, avail, name_);
@@ -49,25 +38,61 @@ class MappedSource : public FrameSource {
     return {reinterpret_cast<const char*>(base_), std::min(n, size_)};
   }
 
+ protected:
+  explicit ContiguousSource(std::string name) : name_(std::move(name)) {}
+  // Told, before each message, that the bytes before offset are done with.
+  virtual void consumed(std::size_t /*offset*/) {}
+
+  std::string name_;
+  const unsigned char* base_ = nullptr;  // word-aligned
+  std::size_t size_ = 0;
+  std::size_t offset_ = 0;
+};
+
+class MappedSource : public ContiguousSource {
+ public:
+  MappedSource(int fd, std::size_t size, std::string name) : ContiguousSource(std::move(name)) {
+    size_ = size;
+    if (size_ > 0) {
+      void* m = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (m == MAP_FAILED) throw IoError("cannot map " + in_quotes(name_) + ": " + errno_text());
+      base_ = static_cast<const unsigned char*>(m);
+      ::madvise(m, size_, MADV_SEQUENTIAL);
+    }
+  }
+  ~MappedSource() override {
+    if (base_) ::munmap(const_cast<unsigned char*>(base_), size_);
+  }
+  MappedSource(const MappedSource&) = delete;
+  MappedSource& operator=(const MappedSource&) = delete;
+
  private:
   // Gives back pages of frames already consumed, so that the resident size
   // stays bounded whatever the size of the file.
-  void release_consumed() {
+  void consumed(std::size_t offset) override {
     constexpr std::size_t kStep = std::size_t{2} << 20;
     const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-    const std::size_t upto = offset_ / page * page;
-    if (upto >= released_ + kStep || (upto > released_ && offset_ == size_)) {
+    const std::size_t upto = offset / page * page;
+    if (upto >= released_ + kStep || (upto > released_ && offset == size_)) {
       // The message handed out last is still in use until this call.
       ::madvise(const_cast<unsigned char*>(base_) + released_, upto - released_, MADV_DONTNEED);
       released_ = upto;
     }
   }
-
-  std::string name_;
-  const unsigned char* base_ = nullptr;
-  std::size_t size_ = 0;
-  std::size_t offset_ = 0;
   std::size_t released_ = 0;
+};
+
+class MemorySource : public ContiguousSource {
+ public:
+  MemorySource(std::string_view bytes, std::string name) : ContiguousSource(std::move(name)) {
+    words_.resize((bytes.size() + kWord - 1) / kWord);
+    if (!bytes.empty()) std::memcpy(words_.data(), bytes.data(), bytes.size());
+    base_ = reinterpret_cast<const unsigned char*>(words_.data());
+    size_ = bytes.size();
+  }
+
+ private:
+  std::vector<capnp::word> words_;
 };
 
 class BufferedSource : public FrameSource {
@@ -144,7 +169,9 @@ class BufferedSource : public FrameSource {
 
 std::unique_ptr<FrameSource> open_frame_source(const std::string& path, std::string& name) {
   int fd = 0;
-  if (path == "-" || path.empty()) {
+  // An empty name is a mistake (an unset shell variable), not stdin.
+  if (path.empty()) throw NoInputError("cannot open '': the file name is empty");
+  if (path == "-") {
     name = "stdin";
   } else {
     name = path;
@@ -162,6 +189,10 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& path, std::str
     throw NoInputError("cannot read " + in_quotes(path) + ": it is a directory");
   }
   return std::make_unique<BufferedSource>(fd, name);
+}
+
+std::unique_ptr<FrameSource> memory_frame_source(std::string_view bytes, std::string name) {
+  return std::make_unique<MemorySource>(bytes, std::move(name));
 }
 
 }  // namespace alta::stream

@@ -63,9 +63,13 @@ class FrameSource {
   }
 };
 
-// Opens path ("-" or "" for standard input, then named "stdin") as a
+// Opens path ("-" for standard input, then named "stdin") as a
 // source, named `name` in messages. Throws NoInputError when it cannot be
 // opened or is a directory.
 std::unique_ptr<FrameSource> open_frame_source(const std::string& path, std::string& name);
+
+// A source over bytes already read (copied, so that messages are
+// word-aligned), named `name` in messages.
+std::unique_ptr<FrameSource> memory_frame_source(std::string_view bytes, std::string name);
 
 }  // namespace alta::stream

@@ -15,10 +15,19 @@
 #include "stream/wire.h"
 
 namespace alta::stream {
+namespace {
+// Whether a header or model frame comes from a writer that closes its
+// streams: format 1.2 on.
+template <typename Frame>
+bool from_closing_writer(Frame frame) {
+  return frame.getFormatMajor() > 1 || frame.getFormatMinor() >= 2;
+}
+}  // namespace
 
 class StreamReader::Impl {
  public:
   explicit Impl(const std::string& path);
+  explicit Impl(const StreamReader::Bytes& input);
   bool next_frame();
   bool next_dataset(Header& header);
   bool next_chunk(SampleView& view);
@@ -31,6 +40,15 @@ class StreamReader::Impl {
   std::uint64_t samples_read_ = 0;
   std::uint64_t models_skipped_ = 0;
   bool first_frame_ = true;
+  // Since the last Close (or the start): whether any frame was read; the
+  // datasets and models from writers that close their streams (format 1.2
+  // on: a Close counts those), and whether there was any, whose missing
+  // Close then means that their writer failed.
+  bool open_frames_ = false;
+  bool open_from_closing_writer_ = false;
+  std::uint64_t open_datasets_ = 0, open_models_ = 0;
+  void end_of_input();
+  void close_frame(alta::wire::Close::Reader close);
   std::optional<capnp::FlatArrayMessageReader> message_;
   alta::wire::Frame::Which kind_ = alta::wire::Frame::HEADER;
   std::vector<double> scratch_[4];
@@ -40,6 +58,8 @@ class StreamReader::Impl {
 };
 
 StreamReader::Impl::Impl(const std::string& path) : source_(open_frame_source(path, name_)) {}
+StreamReader::Impl::Impl(const StreamReader::Bytes& input)
+    : name_(input.name), source_(memory_frame_source(input.bytes, input.name)) {}
 
 bool StreamReader::Impl::next_frame() {
   message_.reset();
@@ -51,7 +71,10 @@ bool StreamReader::Impl::next_frame() {
   }
   for (;;) {
     auto words = source_->next_message();
-    if (words.size() == 0) return false;
+    if (words.size() == 0) {
+      if (state_ != State::kInDataset) end_of_input();
+      return false;
+    }
     capnp::ReaderOptions options;
     options.traversalLimitInWords = words.size() * 2 + 1024;
     try {
@@ -64,19 +87,32 @@ bool StreamReader::Impl::next_frame() {
         // file is a stream of one model frame).
         const bool header_ok =
             kind_ == alta::wire::Frame::HEADER && frame.getHeader().getMagic() == alta::wire::MAGIC;
-        if (!header_ok && kind_ != alta::wire::Frame::MODEL)
+        if (!header_ok && kind_ != alta::wire::Frame::MODEL && kind_ != alta::wire::Frame::CLOSE)
           throw DataError(name_ + " is not an alta stream: " +
                           (kind_ == alta::wire::Frame::HEADER
                                ? std::string("its first frame has the wrong magic number")
                                : std::string("its first frame is not a dataset header")));
         first_frame_ = false;
       }
+      if (kind_ != alta::wire::Frame::CLOSE) open_frames_ = true;
       switch (kind_) {
         case alta::wire::Frame::HEADER:
+          if (from_closing_writer(frame.getHeader())) {
+            ++open_datasets_;
+            open_from_closing_writer_ = true;
+          }
+          return true;
         case alta::wire::Frame::CHUNK:
         case alta::wire::Frame::END:
           return true;
+        case alta::wire::Frame::CLOSE:
+          close_frame(frame.getClose());
+          continue;
         case alta::wire::Frame::MODEL:
+          if (from_closing_writer(frame.getModel())) {
+            ++open_models_;
+            open_from_closing_writer_ = true;
+          }
           if (model_handler_) {
             model_handler_(ModelFrame{frame.getModel()});
           } else {
@@ -94,6 +130,36 @@ bool StreamReader::Impl::next_frame() {
       throw DataError(name_ + " has a corrupt frame: " + std::string(e.getDescription().cStr()));
     }
   }
+}
+
+void StreamReader::Impl::close_frame(alta::wire::Close::Reader close) {
+  if (state_ == State::kInDataset)
+    throw DataError("truncated stream: " + name_ + " closes inside a dataset after " +
+                    std::to_string(samples_read_) + " samples; did an upstream command fail?");
+  if (close.getDatasets() != open_datasets_ || close.getModels() != open_models_)
+    throw DataError(name_ + " is corrupt: its closing frame counts " +
+                    std::to_string(close.getDatasets()) + " datasets and " +
+                    std::to_string(close.getModels()) + " models, but " +
+                    std::to_string(open_datasets_) + " and " + std::to_string(open_models_) +
+                    " came before it");
+  open_frames_ = open_from_closing_writer_ = false;
+  open_datasets_ = open_models_ = 0;
+}
+
+void StreamReader::Impl::end_of_input() {
+  if (!open_frames_) return;
+  if (open_from_closing_writer_)
+    throw DataError("truncated stream: " + name_ + " ends after " + std::to_string(open_datasets_) +
+                    " complete dataset" + (open_datasets_ == 1 ? "" : "s") +
+                    " without the closing frame its writer writes when it succeeds; did an "
+                    "upstream command fail?");
+  // Streams of alta before format 1.2 have no Close: complete as far as
+  // anyone can tell.
+  if (warning_)
+    warning_(name_ +
+             " comes from an alta older than stream format 1.2, which writes no closing "
+             "frame: a failure of the command that wrote it would go unseen");
+  open_frames_ = false;
 }
 
 bool StreamReader::Impl::next_dataset(Header& header) {
@@ -192,6 +258,7 @@ bool StreamReader::Impl::next_chunk(SampleView& view) {
 }
 
 StreamReader::StreamReader(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
+StreamReader::StreamReader(const Bytes& input) : impl_(std::make_unique<Impl>(input)) {}
 StreamReader::~StreamReader() = default;
 bool StreamReader::next_dataset(Header& header) { return impl_->next_dataset(header); }
 bool StreamReader::next_chunk(SampleView& view) { return impl_->next_chunk(view); }

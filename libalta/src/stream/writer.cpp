@@ -20,14 +20,7 @@ class StreamWriter::Impl {
  public:
   explicit Impl(int fd) : fd_(fd) {}
 
-  void write(capnp::MessageBuilder& message) {
-    try {
-      kj::FdOutputStream out(fd_);
-      capnp::writeMessage(out, message);
-    } catch (const kj::Exception& e) {
-      throw IoError("cannot write the stream: " + std::string(e.getDescription().cStr()));
-    }
-  }
+  void write(capnp::MessageBuilder& message);
 
   // Space for one message of up to `words` words, zeroed, reused from chunk
   // to chunk so that writing does not allocate and fault in fresh pages.
@@ -80,7 +73,35 @@ class StreamWriter::Impl {
   bool in_dataset_ = false;
   SampleBlock pending_;
   std::uint64_t samples_written_ = 0;
+  std::uint64_t datasets_written_ = 0;
+  bool closed_ = false;
 };
+
+namespace {
+
+void write_frame(int fd, capnp::MessageBuilder& message, const char* what) {
+  try {
+    kj::FdOutputStream out(fd);
+    capnp::writeMessage(out, message);
+  } catch (const kj::Exception& e) {
+    throw IoError(std::string("cannot write ") + what + ": " + e.getDescription().cStr());
+  }
+}
+
+}  // namespace
+
+void write_close(int fd, std::uint64_t datasets, std::uint64_t models) {
+  capnp::MallocMessageBuilder message;
+  auto close = message.initRoot<alta::wire::Frame>().initClose();
+  close.setDatasets(datasets);
+  close.setModels(models);
+  write_frame(fd, message, "the stream");
+}
+
+void StreamWriter::Impl::write(capnp::MessageBuilder& message) {
+  if (closed_) throw Error(ExitCode::kInternal, "internal: a frame written after Close");
+  write_frame(fd_, message, "the stream");
+}
 
 StreamWriter::StreamWriter(int fd) {
   if (::isatty(fd))
@@ -162,6 +183,14 @@ void StreamWriter::finish() {
   message.initRoot<alta::wire::Frame>().initEnd().setSampleCount(impl_->samples_written_);
   impl_->write(message);
   impl_->in_dataset_ = false;
+  ++impl_->datasets_written_;
+}
+
+void StreamWriter::close() {
+  if (impl_->in_dataset_) throw Error(ExitCode::kInternal, "internal: close inside a dataset");
+  if (impl_->closed_) throw Error(ExitCode::kInternal, "internal: stream closed twice");
+  write_close(impl_->fd_, impl_->datasets_written_, 0);
+  impl_->closed_ = true;
 }
 
 std::uint64_t StreamWriter::samples_written() const { return impl_->samples_written_; }

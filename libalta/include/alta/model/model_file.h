@@ -13,7 +13,8 @@ namespace alta::model {
 // NoInputError, or DataError naming what the file is when it holds no model.
 Model read_model(const std::string& path);
 
-// Writes model as one model frame on fd.
+// Writes model on fd as a closed stream of one model frame (a Model frame,
+// then Close).
 void write_model(const Model& model, int fd);
 
 // The JSON form of model.

@@ -20,6 +20,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "alta/stream/header.h"
 #include "alta/stream/samples.h"
@@ -36,6 +37,14 @@ class StreamReader {
   // path "-" reads standard input. Throws NoInputError when the file cannot
   // be opened.
   explicit StreamReader(const std::string& path);
+  // Reads a stream already in memory (bytes are copied), named `name` in
+  // messages: for readers that must see their whole input before they
+  // know what it is.
+  struct Bytes {
+    std::string name;
+    std::string_view bytes;
+  };
+  explicit StreamReader(const Bytes& input);
   ~StreamReader();
   StreamReader(const StreamReader&) = delete;
   StreamReader& operator=(const StreamReader&) = delete;

@@ -3,9 +3,11 @@
 // A StreamWriter writes datasets to a file descriptor: begin() a dataset
 // with its header, append() samples in any amounts (they are regrouped into
 // chunks of kChunkSamples), finish() it to write its End frame. Datasets may
-// follow one another. The destructor does not finish a dataset: a tool that
-// fails part way leaves a stream without End, which readers downstream
-// report as truncated instead of taking it for complete.
+// follow one another; close() ends the stream with its Close frame, which
+// says that the writer succeeded. The destructor neither finishes a dataset
+// nor closes the stream: a tool that fails part way, even between
+// datasets, leaves a stream without Close, which readers downstream report
+// as truncated instead of taking it for complete.
 // Each frame goes to the descriptor as soon as it is complete: there is
 // nothing to flush.
 #pragma once
@@ -42,6 +44,10 @@ class StreamWriter : public SampleSink {
   // Writes the pending chunk and the End frame.
   void finish() override;
 
+  // Writes the Close frame: the stream is complete. Call it last, and only
+  // on success; nothing may be written after it.
+  void close();
+
   // Samples appended to the current (or last) dataset.
   std::uint64_t samples_written() const;
 
@@ -49,5 +55,10 @@ class StreamWriter : public SampleSink {
   class Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Writes a Close frame counting the datasets and model frames written to fd
+// since the stream's start (StreamWriter::close, and the model files of
+// alta/model/model_file.h). Throws IoError when the write fails.
+void write_close(int fd, std::uint64_t datasets, std::uint64_t models);
 
 }  // namespace alta::stream
