@@ -547,6 +547,25 @@ for t in $MODEL_TOOLS; do
     "$T/in/lambrt.json: unknown model component 'lambrt'" \
     "$(model_cmd "$t" '"$T/in/lambrt.json"') > /dev/null"
 done
+# ALTA headers as the format says them: a key of one value said twice, a
+# line without '#' inside #ALTA_BEGIN_HEADER ... #ALTA_END_HEADER, and a
+# binary header cut before its end are refused, naming the line.
+export BINHDR="$DATA/brdf_small_simu_two_layers_binary.alta"
+expect_error "a second #DIM line" 65 alta-read-text "a second #DIM line (the first is line 1)" \
+  "printf '#DIM 3 1\n#DIM 2 1\n0 0 1\n' | alta-read-text > /dev/null"
+expect_error "a second #PARAM_IN line" 65 alta-read-text "line 3: a second #PARAM_IN" \
+  "printf '#DIM 3 1\n#PARAM_IN RUSIN_TH_TD_PD\n#PARAM_IN CARTESIAN\n0 0 0 1\n' | alta-read-text > /dev/null"
+expect_error "a second #VS line" 65 alta-read-text "a second #VS line" \
+  "printf '#DIM 1 1\n#VS 1\n#VS 0\n1 2 0.5\n' | alta-read-text > /dev/null"
+expect_error "a data line inside the header block" 65 alta-read-text \
+  "stdin line 3: a line without '#' inside the header" \
+  "printf '#ALTA_BEGIN_HEADER\n#DIM 1 1\n0.9 9.9\n#ALTA_END_HEADER\n0 1\n' | alta-read-text > /dev/null"
+expect_error "a header block that never ends" 65 alta-read-text "ends inside its header" \
+  "printf '#ALTA_BEGIN_HEADER\n#DIM 1 1\n' | alta-read-text > /dev/null"
+expect_error "an ALTA binary header cut before #SAMPLE_COUNT" 65 alta-read-text \
+  "truncated ALTA data: stdin ends inside its header" \
+  'head -n 7 "$BINHDR" | alta-read-text > /dev/null'
+
 # Model files are read once, so that FIFOs and process substitutions work;
 # one model per file, with its magic and its Close.
 cat "$T/in/lambert.model" "$T/in/lambert.model" >"$T/in/two.model"

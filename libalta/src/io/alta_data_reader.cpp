@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -48,7 +49,34 @@ struct ParsedHeader {
   std::optional<std::string> version;
   std::optional<param::OutputKind> kind;  // alta's #OUTPUT_KIND, overriding #PARAM_OUT's
   std::optional<param::Units> units;      // alta's #UNITS, likewise
+  // Keys that say one thing once, and the line that said it.
+  std::map<std::string, std::size_t, std::less<>> once;
+  bool in_block = false;      // between #ALTA_BEGIN_HEADER and #ALTA_END_HEADER
+  bool header_ended = false;  // #ALTA_END_HEADER or #BEGIN_STREAM seen
 };
+
+// Keys of which a header holds one: a second would silently override the
+// first.
+bool said_once(std::string_view key) {
+  static constexpr std::string_view kKeys[] = {"DIM",
+                                               "PARAM_IN",
+                                               "PARAM_OUT",
+                                               "VS",
+                                               "FORMAT",
+                                               "SAMPLE_COUNT",
+                                               "ENDIAN",
+                                               "PRECISION",
+                                               "VERSION",
+                                               "OUTPUT_KIND",
+                                               "UNITS",
+                                               "WAVELENGTHS",
+                                               "ALTA_BEGIN_HEADER",
+                                               "ALTA_END_HEADER",
+                                               "BEGIN_STREAM"};
+  for (auto k : kKeys)
+    if (k == key) return true;
+  return false;
+}
 
 // Parses one header line into h. Returns false for a line that is not part
 // of the header (the first data line).
@@ -63,6 +91,18 @@ void parse_header_line(std::string_view line, ParsedHeader& p, const InputFile& 
       throw bad(std::string("#") + what + " needs an integer, not " + in_quotes(std::string(s)));
     return v;
   };
+  if (said_once(key)) {
+    const auto [it, first] = p.once.emplace(std::string(key), in.line_number());
+    if (!first)
+      throw bad("a second #" + std::string(key) + " line (the first is line " +
+                std::to_string(it->second) + "); a header says it once");
+  }
+  if (key == "ALTA_BEGIN_HEADER") p.in_block = true;
+  // ALTA's binary files begin their header with #ALTA_BEGIN_HEADER; an end
+  // without a beginning still ends the header, which is what binary data
+  // needs.
+  if (key == "ALTA_END_HEADER") p.in_block = false;
+  if (key == "ALTA_END_HEADER" || key == "BEGIN_STREAM") p.header_ended = true;
   if (key.empty()) {
     // A free comment, '# text' or '#'.
     p.header.metadata.push_back({"#", std::string(rest)});
@@ -330,6 +370,12 @@ void read_alta_data(const std::string& path, stream::SampleSink& sink) {
     std::string_view t = util::trim(line);
     if (t.empty()) continue;
     if (t.front() != '#') {
+      // Inside a header block every line is a header line: a number there
+      // is a line that lost its '#', or one smuggled into a value.
+      if (p.in_block)
+        throw DataError(line_ref(in) +
+                        ": a line without '#' inside the header (between "
+                        "#ALTA_BEGIN_HEADER and #ALTA_END_HEADER)");
       first_data = line;
       break;
     }
@@ -338,6 +384,12 @@ void read_alta_data(const std::string& path, stream::SampleSink& sink) {
     // Binary samples follow the line that ends the header.
     if (p.binary && (key == "ALTA_END_HEADER" || key == "BEGIN_STREAM")) break;
   }
+  if (p.in_block)
+    throw DataError("truncated ALTA data: " + in.name() +
+                    " ends inside its header (#ALTA_BEGIN_HEADER without #ALTA_END_HEADER)");
+  if (p.binary && !p.header_ended)
+    throw DataError("truncated ALTA binary data: " + in.name() +
+                    " ends inside its header, before #ALTA_END_HEADER or #BEGIN_STREAM");
   complete_header(p, in);
   sink.begin(p.header);
   if (p.binary) {
