@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "alta/error.h"
+#include "alta/io/header_text.h"
 #include "alta/io/number_format.h"
 #include "alta/stream/writer.h"
 #include "io/input_file.h"
@@ -53,26 +54,30 @@ struct ParsedHeader {
   std::map<std::string, std::size_t, std::less<>> once;
   bool in_block = false;      // between #ALTA_BEGIN_HEADER and #ALTA_END_HEADER
   bool header_ended = false;  // #ALTA_END_HEADER or #BEGIN_STREAM seen
+  bool escaped = false;       // #HEADER_ESCAPES backslash seen: values are escaped
 };
 
 // Keys of which a header holds one: a second would silently override the
 // first.
 bool said_once(std::string_view key) {
-  static constexpr std::string_view kKeys[] = {"DIM",
-                                               "PARAM_IN",
-                                               "PARAM_OUT",
-                                               "VS",
-                                               "FORMAT",
-                                               "SAMPLE_COUNT",
-                                               "ENDIAN",
-                                               "PRECISION",
-                                               "VERSION",
-                                               "OUTPUT_KIND",
-                                               "UNITS",
-                                               "WAVELENGTHS",
-                                               "ALTA_BEGIN_HEADER",
-                                               "ALTA_END_HEADER",
-                                               "BEGIN_STREAM"};
+  static constexpr std::string_view kKeys[] = {
+      "DIM",
+      "PARAM_IN",
+      "PARAM_OUT",
+      "VS",
+      "FORMAT",
+      "SAMPLE_COUNT",
+      "ENDIAN",
+      "PRECISION",
+      "VERSION",
+      "OUTPUT_KIND",
+      "UNITS",
+      "WAVELENGTHS",
+      "ALTA_BEGIN_HEADER",
+      "ALTA_END_HEADER",
+      "BEGIN_STREAM",
+      kHeaderEscapesKey,
+  };
   for (auto k : kKeys)
     if (k == key) return true;
   return false;
@@ -103,9 +108,17 @@ void parse_header_line(std::string_view line, ParsedHeader& p, const InputFile& 
   // needs.
   if (key == "ALTA_END_HEADER") p.in_block = false;
   if (key == "ALTA_END_HEADER" || key == "BEGIN_STREAM") p.header_ended = true;
+  const auto text = [&](std::string_view v) {
+    return p.escaped ? unescape_header_text(v, line_ref(in)) : std::string(v);
+  };
   if (key.empty()) {
     // A free comment, '# text' or '#'.
-    p.header.metadata.push_back({"#", std::string(rest)});
+    p.header.metadata.push_back({"#", text(rest)});
+  } else if (key == kHeaderEscapesKey) {
+    if (rest != kHeaderEscapesValue)
+      throw bad("#" + std::string(kHeaderEscapesKey) + " " + in_quotes(std::string(rest)) +
+                " is not one this alta knows (" + std::string(kHeaderEscapesValue) + ")");
+    p.escaped = true;
   } else if (key == "ALTA_BEGIN_HEADER" || key == "ALTA_END_HEADER" || key == "BEGIN_STREAM" ||
              key == "END_STREAM") {
     // Structure, not content.
@@ -180,9 +193,9 @@ void parse_header_line(std::string_view line, ParsedHeader& p, const InputFile& 
       r = sp == std::string_view::npos ? std::string_view() : r.substr(sp);
     }
   } else if (key == "HISTORY") {
-    p.header.history.emplace_back(rest);
+    p.header.history.push_back(text(rest));
   } else {
-    p.header.metadata.push_back({std::string(key), std::string(rest)});
+    p.header.metadata.push_back({text(key), text(rest)});
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "alta/error.h"
+#include "alta/io/header_text.h"
 #include "alta/io/number_format.h"
 
 namespace alta::io {
@@ -49,13 +50,23 @@ void write_header_lines(FdWriter& out, const Header& h, bool binary, std::uint64
                                                                  : 0) +
          "\n";
   }
+  // Values go out escaped (io/header_text.h) when any needs it, so that a
+  // newline in a file name cannot start a line of samples; otherwise as
+  // they are, as ALTA writes them.
+  bool escape = false;
+  for (const auto& m : h.metadata)
+    escape = escape || escape_header_text(m.key) != m.key || escape_header_text(m.value) != m.value;
+  for (const auto& cmd : h.history) escape = escape || escape_header_text(cmd) != cmd;
+  const auto text = [&](const std::string& v) { return escape ? escape_header_text(v) : v; };
+  if (escape)
+    s += "#" + std::string(kHeaderEscapesKey) + " " + std::string(kHeaderEscapesValue) + "\n";
   for (const auto& m : h.metadata) {
     if (m.key == "#")
-      s += m.value.empty() ? "#\n" : "# " + m.value + "\n";
+      s += m.value.empty() ? "#\n" : "# " + text(m.value) + "\n";
     else
-      s += "#" + m.key + (m.value.empty() ? "" : " " + m.value) + "\n";
+      s += "#" + text(m.key) + (m.value.empty() ? "" : " " + text(m.value)) + "\n";
   }
-  for (const auto& cmd : h.history) s += "#HISTORY " + cmd + "\n";
+  for (const auto& cmd : h.history) s += "#HISTORY " + text(cmd) + "\n";
   s += "#ALTA_END_HEADER\n";
   out.write(s);
 }

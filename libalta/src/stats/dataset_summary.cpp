@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "alta/error.h"
+#include "alta/io/header_text.h"
 #include "alta/io/number_format.h"
 
 namespace alta::stats {
@@ -101,9 +102,15 @@ std::string format_summary(const DatasetSummary& s) {
       out += range_line("y" + std::to_string(c), s.value_min[c], s.value_max[c], mean);
     }
   }
-  for (const auto& m : h.metadata) out += "metadata:        " + m.key + " " + m.value + "\n";
+  // Escaped as ALTA text headers are: a control byte of an input (a
+  // newline in a file name, a terminal's escape sequence) is shown, not
+  // sent to the terminal.
+  for (const auto& m : h.metadata)
+    out += "metadata:        " + io::escape_header_text(m.key, true) + " " +
+           io::escape_header_text(m.value, true) + "\n";
   for (std::size_t i = 0; i < h.history.size(); ++i)
-    out += "history " + std::to_string(i + 1) + ":       " + h.history[i] + "\n";
+    out += "history " + std::to_string(i + 1) + ":       " +
+           io::escape_header_text(h.history[i], true) + "\n";
   return out;
 }
 

@@ -1,0 +1,31 @@
+// The text of ALTA header values (metadata, comments, history) as alta
+// writes it: every byte a line could not hold, or that a reader would trim
+// or take for the line's structure, written as an escape, so that a value
+// read back is the value written, byte for byte. A file that holds escapes
+// says so with "#HEADER_ESCAPES backslash" before its values: files of ALTA
+// and other writers, which have no such line, are read as they are (a
+// backslash in them is a backslash). alta-info shows values in the same
+// escaped form, so that no control byte of an input reaches a terminal.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace alta::io {
+
+// The header line that announces escaped values, without its '#'.
+inline constexpr std::string_view kHeaderEscapesKey = "HEADER_ESCAPES";
+inline constexpr std::string_view kHeaderEscapesValue = "backslash";
+
+// value with '\' as "\\", newline, carriage return and tab as "\n", "\r",
+// "\t", other control bytes (below 0x20, and 0x7f) as "\xHH", and spaces at
+// either end as "\x20". Bytes of 0x80 and above are kept (a file holds
+// them as they are); for a terminal, with for_display, those that are not
+// well-formed UTF-8 are written "\xHH" too.
+std::string escape_header_text(std::string_view value, bool for_display = false);
+
+// The value escape_header_text was given. Throws DataError (naming `where`)
+// for a backslash that starts no escape of that list.
+std::string unescape_header_text(std::string_view text, const std::string& where);
+
+}  // namespace alta::io
