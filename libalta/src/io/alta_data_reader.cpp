@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -326,12 +327,16 @@ void read_binary_rows(InputFile& in, const ParsedHeader& p, stream::SampleSink& 
   const std::size_t cols = static_cast<std::size_t>(h.dim_in + h.dim_out);
   const bool swap = util::iequals(p.endian, "big") != (std::endian::native == std::endian::big);
   stream::SampleBlock block(h.dim_in, h.dim_out, false);
-  std::vector<double> rows(cols * stream::kChunkSamples);
+  // Rows are read in pieces of at most 8 MiB, whatever #SAMPLE_COUNT and
+  // #DIM claim: memory follows the bytes that arrive.
+  const std::size_t piece = std::clamp<std::size_t>(
+      (std::size_t{8} << 20) / (cols * sizeof(double)), 1, stream::kChunkSamples);
+  std::vector<double> rows(cols * piece);
   std::uint64_t read_count = 0;
   const std::uint64_t want = p.sample_count.value_or(UINT64_MAX);
   while (read_count < want) {
     const std::size_t n =
-        static_cast<std::size_t>(std::min<std::uint64_t>(want - read_count, stream::kChunkSamples));
+        static_cast<std::size_t>(std::min<std::uint64_t>(want - read_count, piece));
     const std::size_t got = in.read(rows.data(), n * cols * sizeof(double));
     const std::size_t whole = got / (cols * sizeof(double));
     if (swap) {

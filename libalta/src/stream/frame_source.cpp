@@ -140,12 +140,16 @@ class BufferedSource : public FrameSource {
 
   // Reads until at least n bytes are buffered. Returns false at end of input
   // before that.
+  // Reads until at least n bytes are buffered; false at the end of input
+  // before that. The buffer grows with the bytes that arrive, doubling at
+  // most, never to what a segment table merely claims: a 72-byte input
+  // that announces a 2 GiB frame costs 64 KiB, not 2 GiB.
   bool fill(std::size_t n) {
-    if (n > buffer_.size() * kWord) {
-      std::size_t words = std::max<std::size_t>((n + kWord - 1) / kWord, 2 * buffer_.size());
-      buffer_.resize(std::max<std::size_t>(words, 8192));
-    }
     while (filled_ < n) {
+      if (filled_ == buffer_.size() * kWord) {
+        const std::size_t want = (n + kWord - 1) / kWord;
+        buffer_.resize(std::min(want, std::max<std::size_t>(2 * buffer_.size(), 8192)));
+      }
       // Read as much as fits: one large read per pipe buffer, not per frame.
       ssize_t got = ::read(fd_, bytes() + filled_, buffer_.size() * kWord - filled_);
       if (got < 0) {
