@@ -618,6 +618,17 @@ expect_error "stream of models where data is expected (alta-compare)" 65 alta-co
 
 # --- fits, evaluations, comparisons, exports --------------------------------
 
+# Data a model cannot be fitted to in double precision (squares that
+# overflow) fails with 65 in alta's words, whatever the fitter: no glog
+# line from Ceres, no starting model returned as if fitted.
+printf '#DIM 3 1\n#PARAM_IN RUSIN_TH_TD_PD\n0.1 0.2 1.5 1e300\n0.3 0.2 1.5 1e300\n0.3 0.3 1.5 -1e300\n' \
+  >"$T/in/huge.alta"
+for f in ceres eigen nlopt ipopt; do
+  expect_error "values whose squares overflow ($f)" 65 alta-fit "the fit's cost is not finite" \
+    "alta-read-text \"\$T/in/huge.alta\" | alta-fit -m 'lambert + beckmann' --fitter $f > /dev/null"
+done
+
+
 expect_error "unknown model component (alta-fit)" 64 alta-fit "unknown model component 'beckman'" \
   'alta-fit -m "lambert + beckman" "$SMALL" > /dev/null' "known: abc,"
 expect_error "fit without a model" 64 alta-fit "--model EXPR is required" \

@@ -10,17 +10,34 @@
 #include "fit/ceres_fitter.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <mutex>
 
 #include "alta/error.h"
 #include "fit/problem.h"
 
 namespace alta::fit {
 namespace {
+
+// Ceres logs through glog, which before its initialisation writes
+// "WARNING: Logging before InitGoogleLogging()" and then every LOG(ERROR)
+// line of the solver to stderr: alta's tools say what went wrong in their
+// own words, so glog is initialised once with nothing below FATAL shown.
+void quiet_glog() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    FLAGS_stderrthreshold = google::GLOG_FATAL;
+    FLAGS_logtostderr = false;
+    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("alta");
+  });
+}
 
 // The whole data as one residual block of P + 1 numbers (see the comment at
 // the top): Ceres' own overhead is then independent of the number of
@@ -119,6 +136,7 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   so.minimizer_progress_to_stdout = false;
   ProgressCallback progress(options.progress);
   if (options.progress) so.callbacks.push_back(&progress);
+  quiet_glog();
   ceres::Solver::Summary summary;
   ceres::Solve(so, &cp, &summary);
   model.set_free(x.data());
@@ -131,8 +149,14 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
                   " residual evaluations)";
   s.converged = summary.termination_type == ceres::CONVERGENCE;
   s.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  s.initial_cost = 2 * summary.initial_cost;  // Ceres reports half the sum of squares
-  s.final_cost = 2 * summary.final_cost;
+  // Ceres reports half the sum of squares, and -1 for a cost it could not
+  // evaluate.
+  const auto cost = [](double half) {
+    return half < 0 ? std::numeric_limits<double>::quiet_NaN() : 2 * half;
+  };
+  s.initial_cost = cost(summary.initial_cost);
+  s.final_cost = cost(summary.final_cost);
+  s.iterations = std::max(s.iterations, 0);
   s.samples = problem.samples();
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "alta/error.h"
+#include "alta/io/number_format.h"
 #include "fit/ceres_fitter.h"
 #include "fit/eigen_fitter.h"
 #include "fit/ipopt_fitter.h"
@@ -176,6 +177,14 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
     best.iterations = iterations;
     best.seconds = seconds;
   }
+  // A cost that is not finite where the fit ends (values whose squares
+  // overflow, a model undefined at every start) is no fit: the start,
+  // returned as if fitted, would hide it.
+  if (!std::isfinite(best.final_cost))
+    throw DataError("the fit's cost is not finite (" + io::format_double(best.final_cost) +
+                    ") where it ends: the data cannot be fitted by " + model.expression() +
+                    " in double precision (values of 1e154 and more overflow their squares, and a "
+                    "model undefined at its start gives NaN); alta-info shows the data's range");
   model.fit_summary() = best;
   return best;
 }
