@@ -6,7 +6,11 @@
 namespace alta::io {
 namespace {
 
-constexpr char kHex[] = "0123456789abcdef";
+// "\xHH" for byte c.
+std::string hex_escape(unsigned char c) {
+  constexpr char kHex[] = "0123456789abcdef";
+  return {'\\', 'x', kHex[c >> 4], kHex[c & 15]};
+}
 
 int hex_digit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -26,9 +30,7 @@ std::string escape_header_text(std::string_view value, bool for_display) {
     if (c >= 0x80) {
       const std::size_t n = for_display ? util::utf8_length(value, i) : 1;
       if (n == 0) {
-        out += "\\x";
-        out += kHex[c >> 4];
-        out += kHex[c & 15];
+        out += hex_escape(c);
       } else {
         out.append(value.substr(i, n));
         i += n - 1;
@@ -42,9 +44,7 @@ std::string escape_header_text(std::string_view value, bool for_display) {
     } else if (c == '\t') {
       out += "\\t";
     } else if (c < 0x20 || c == 0x7f || (c == ' ' && edge)) {
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
+      out += hex_escape(c);
     } else {
       out += static_cast<char>(c);
     }

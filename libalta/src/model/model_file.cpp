@@ -2,8 +2,6 @@
 
 #include <capnp/compat/json.h>
 #include <capnp/message.h>
-#include <capnp/serialize.h>
-#include <kj/io.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -311,12 +309,7 @@ Model read_model(const std::string& path) {
 void write_model(const Model& m, int fd) {
   capnp::MallocMessageBuilder message;
   to_wire(m, message.initRoot<alta::wire::Frame>().initModel());
-  try {
-    kj::FdOutputStream out(fd);
-    capnp::writeMessage(out, message);
-  } catch (const kj::Exception& e) {
-    throw IoError(std::string("cannot write the model: ") + e.getDescription().cStr());
-  }
+  stream::wire_io::write_frame(fd, message, "the model");
   // A model file is a closed stream of one model frame.
   stream::write_close(fd, 0, 1);
 }

@@ -63,10 +63,7 @@ void Residuals::merge(const Residuals& later) {
   total_.add(later.total_);
   block_ = later.block_;
   in_block_ = later.in_block_;
-  if (std::isnan(later.linf_) || std::isnan(linf_))
-    linf_ = std::numeric_limits<double>::quiet_NaN();
-  else if (later.linf_ > linf_)
-    linf_ = later.linf_;
+  add_linf(later.linf_);
   samples_ += later.samples_;
   intervals_checked_ += later.intervals_checked_;
   intervals_violated_ += later.intervals_violated_;

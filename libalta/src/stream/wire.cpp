@@ -1,5 +1,8 @@
 #include "stream/wire.h"
 
+#include <capnp/serialize.h>
+#include <kj/io.h>
+
 #include "alta/error.h"
 
 namespace alta::stream::wire_io {
@@ -149,6 +152,15 @@ Header from_wire(alta::wire::Header::Reader in) {
   for (auto t : in.getHistory()) h.history.push_back(text(t));
   h.validate();
   return h;
+}
+
+void write_frame(int fd, capnp::MessageBuilder& message, const char* what) {
+  try {
+    kj::FdOutputStream out(fd);
+    capnp::writeMessage(out, message);
+  } catch (const kj::Exception& e) {
+    throw IoError(std::string("cannot write ") + what + ": " + e.getDescription().cStr());
+  }
 }
 
 }  // namespace alta::stream::wire_io

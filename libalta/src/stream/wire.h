@@ -27,4 +27,8 @@ std::string text(capnp::Text::Reader t);
 // version of the format.
 Header from_wire(alta::wire::Header::Reader in);
 
+// Writes message to fd in the stream framing; throws IoError "cannot write
+// <what>: ..." when the write fails.
+void write_frame(int fd, capnp::MessageBuilder& message, const char* what);
+
 }  // namespace alta::stream::wire_io

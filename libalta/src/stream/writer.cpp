@@ -2,8 +2,6 @@
 
 #include <capnp/any.h>
 #include <capnp/message.h>
-#include <capnp/serialize.h>
-#include <kj/io.h>
 #include <unistd.h>
 
 #include <bit>
@@ -77,30 +75,17 @@ class StreamWriter::Impl {
   bool closed_ = false;
 };
 
-namespace {
-
-void write_frame(int fd, capnp::MessageBuilder& message, const char* what) {
-  try {
-    kj::FdOutputStream out(fd);
-    capnp::writeMessage(out, message);
-  } catch (const kj::Exception& e) {
-    throw IoError(std::string("cannot write ") + what + ": " + e.getDescription().cStr());
-  }
-}
-
-}  // namespace
-
 void write_close(int fd, std::uint64_t datasets, std::uint64_t models) {
   capnp::MallocMessageBuilder message;
   auto close = message.initRoot<alta::wire::Frame>().initClose();
   close.setDatasets(datasets);
   close.setModels(models);
-  write_frame(fd, message, "the stream");
+  wire_io::write_frame(fd, message, "the stream");
 }
 
 void StreamWriter::Impl::write(capnp::MessageBuilder& message) {
   if (closed_) throw Error(ExitCode::kInternal, "internal: a frame written after Close");
-  write_frame(fd_, message, "the stream");
+  wire_io::write_frame(fd_, message, "the stream");
 }
 
 StreamWriter::StreamWriter(int fd) {
