@@ -215,13 +215,31 @@ TEST(Stream, RejectsAPlausibleFrameThatIsNotAHeader) {
   expect_data_error(f.path(), "not an alta stream");
 }
 
+// A message's bytes in the stream framing.
+std::string bytes_of(capnp::MessageBuilder& m) {
+  auto words = capnp::messageToFlatArray(m);
+  return std::string(reinterpret_cast<const char*>(words.begin()), words.size() * 8);
+}
+
+// A header frame of format major.minor: CARTESIAN, 6 -> 1.
+std::string header_frame(std::uint16_t major, std::uint16_t minor) {
+  capnp::MallocMessageBuilder m;
+  auto hdr = m.initRoot<alta::wire::Frame>().initHeader();
+  hdr.setMagic(alta::wire::MAGIC);
+  hdr.setFormatMajor(major);
+  hdr.setFormatMinor(minor);
+  hdr.setParametrization("CARTESIAN");
+  hdr.setDimIn(6);
+  hdr.setDimOut(1);
+  return bytes_of(m);
+}
+
 // A frame whose union discriminant is `which`, with nothing in it: a model
 // frame (3) or a kind of frame from a newer alta (9).
 std::string raw_frame(std::uint16_t which) {
   capnp::MallocMessageBuilder m;
   m.initRoot<alta::wire::Frame>().initEnd();
-  auto words = capnp::messageToFlatArray(m);
-  std::string bytes(reinterpret_cast<const char*>(words.begin()), words.size() * 8);
+  std::string bytes = bytes_of(m);
   // Segment table (8 bytes), root pointer (8), then the Frame's data word,
   // whose first 16 bits are the discriminant.
   bytes[16] = static_cast<char>(which & 0xff);
@@ -234,8 +252,7 @@ std::string close_frame(std::uint64_t datasets, std::uint64_t models) {
   auto close = m.initRoot<alta::wire::Frame>().initClose();
   close.setDatasets(datasets);
   close.setModels(models);
-  auto words = capnp::messageToFlatArray(m);
-  return std::string(reinterpret_cast<const char*>(words.begin()), words.size() * 8);
+  return bytes_of(m);
 }
 
 TEST(Stream, SkipsModelFramesAndUnknownFramesWithAWarning) {
@@ -318,20 +335,9 @@ TEST(Stream, GarbageAfterTheCloseIsRefused) {
 // a warning that says what cannot be known.
 TEST(Stream, AnOlderStreamWithoutCloseReadsWithAWarning) {
   TempFile f;
-  capnp::MallocMessageBuilder m;
-  auto hdr = m.initRoot<alta::wire::Frame>().initHeader();
-  hdr.setMagic(alta::wire::MAGIC);
-  hdr.setFormatMajor(1);
-  hdr.setFormatMinor(1);
-  hdr.setParametrization("CARTESIAN");
-  hdr.setDimIn(6);
-  hdr.setDimOut(1);
   capnp::MallocMessageBuilder e;
   e.initRoot<alta::wire::Frame>().initEnd().setSampleCount(0);
-  auto hw = capnp::messageToFlatArray(m);
-  auto ew = capnp::messageToFlatArray(e);
-  f.write(std::string(reinterpret_cast<const char*>(hw.begin()), hw.size() * 8) +
-          std::string(reinterpret_cast<const char*>(ew.begin()), ew.size() * 8));
+  f.write(header_frame(1, 1) + bytes_of(e));
   StreamReader r(f.path());
   std::vector<std::string> warnings;
   r.set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
@@ -343,15 +349,7 @@ TEST(Stream, AnOlderStreamWithoutCloseReadsWithAWarning) {
 
 TEST(Stream, RejectsANewerMajorVersion) {
   TempFile f;
-  capnp::MallocMessageBuilder m;
-  auto hdr = m.initRoot<alta::wire::Frame>().initHeader();
-  hdr.setMagic(alta::wire::MAGIC);
-  hdr.setFormatMajor(alta::wire::FORMAT_MAJOR + 1);
-  hdr.setParametrization("CARTESIAN");
-  hdr.setDimIn(6);
-  hdr.setDimOut(1);
-  auto words = capnp::messageToFlatArray(m);
-  f.write(std::string(reinterpret_cast<const char*>(words.begin()), words.size() * 8));
+  f.write(header_frame(alta::wire::FORMAT_MAJOR + 1, 0));
   expect_data_error(f.path(), "upgrade alta");
 }
 
