@@ -2,7 +2,8 @@
 # The OpenEXR benchmarks: alta-write-exr on a 512 x 512 RGB dataset (every
 # pixel of ALTA's data-example-01.exr, in ALTA's layout of STARK_2D),
 # alta-read-exr on that file, and a 512 x 512 model evaluation written as
-# an image (target: under 0.3 s in all). Prints hyperfine's
+# an image (target: under 0.3 s), and a full MERL file sliced at phi_d =
+# 90 degrees to an image (target: under 0.5 s). Prints hyperfine's
 # median and minimum wall time of ALTA_BENCH_RUNS runs (default 10, after
 # one warm-up), the median cpu time and the peak RSS of /usr/bin/time.
 #   tests/bench/exr.sh [BUILD_DIR]
@@ -32,6 +33,8 @@ cat >"$W/m.json" <<'JSON'
   {"factors": [{"type": "beckmann", "parameters": [{"name": "ks", "values": [0.077, 0.035, 0.029]},
                                                     {"name": "alpha", "values": [0.35]}]}]}]}}
 JSON
+# A full MERL file: the model at every cell MERL holds above the horizon.
+"$BIN/alta-eval" "$W/m.json" --grid merl | "$BIN/alta-write-merl" >"$W/full.merl"
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 echo "load average $(cut -d' ' -f1-3 /proc/loadavg); $runs runs each"
@@ -66,10 +69,15 @@ bench "read-exr --keep-invalid data-example-01.exr" - \
   '"$BIN/alta-read-exr" --keep-invalid "$F" > "$W/r.bin"'
 bench "eval 512 x 512 | write-exr (lambert + beckmann)" 0.3 \
   '"$BIN/alta-eval" "$W/m.json" "$W/s.bin" | "$BIN/alta-write-exr" > "$W/o.exr"'
+bench "full MERL | slice phi_d = 90 deg | write-exr" 0.5 \
+  '"$BIN/alta-read-merl" "$W/full.merl" | "$BIN/alta-slice" --param RUSIN_TH_TD_PD --fix phi_d=90deg | "$BIN/alta-write-exr" > "$W/o.exr"'
 
 # Checks: what was read and written is what it should be.
 n=$("$BIN/alta-read-exr" "$F" | "$BIN/alta-info" | awk '/^samples:/ { print $2 }')
 "$BIN/alta-eval" "$W/m.json" "$W/s.bin" | "$BIN/alta-write-exr" | "$BIN/alta-read-exr" --keep-invalid >"$W/e.bin"
 m=$("$BIN/alta-info" "$W/e.bin" | awk '/^samples:/ { print $2 }')
-echo "checks: read-exr kept $n samples (want 205898); the evaluation's image reads back $m (want 262144)"
-[[ $n == 205898 && $m == 262144 ]] || exit 1
+"$BIN/alta-read-exr" "$W/o.exr" >"$W/slice.bin"
+k=$("$BIN/alta-info" "$W/slice.bin" | awk '/^samples:/ { print $2 }')
+echo "checks: read-exr kept $n samples (want 205898); the evaluation's image reads back $m (want 262144);"
+echo "  the MERL slice's image $k (want 8100, MERL's 90 x 90 cells of theta_h x theta_d)"
+[[ $n == 205898 && $m == 262144 && $k == 8100 ]] || exit 1

@@ -35,12 +35,9 @@ void run(alta::cli::Tool& tool, const Options& o) {
   const auto& l = s.layout;
   using alta::io::format_double;
   tool.verbose("wrote " + std::to_string(l.width) + " x " + std::to_string(l.height) +
-               " pixels of " + std::to_string(s.samples) + " samples (" +
-               (s.alta_layout
-                    ? "ALTA's layout of " + std::string(alta::param::name(l.parametrization))
-                    : "the samples' own grid") +
-               ": x0 from " + format_double(l.min[0]) + " to " + format_double(l.max[0]) +
-               ", x1 from " + format_double(l.min[1]) + " to " + format_double(l.max[1]) + "), " +
+               " pixels of " + std::to_string(s.samples) + " samples (" + s.grid + ": x0 from " +
+               format_double(l.min[0]) + " to " + format_double(l.max[0]) + ", x1 from " +
+               format_double(l.min[1]) + " to " + format_double(l.max[1]) + "), " +
                std::to_string(s.filled) + " pixels filled");
   if (s.moved)
     tool.warn(std::to_string(s.moved) +

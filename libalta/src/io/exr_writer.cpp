@@ -25,6 +25,7 @@
 #include "alta/io/exr.h"
 #include "alta/io/fd_writer.h"
 #include "alta/io/number_format.h"
+#include "alta/io/sample_grid.h"
 #include "alta/stream/sample_check.h"
 #include "io/exr_common.h"
 
@@ -70,87 +71,6 @@ std::vector<std::string> channel_names(const stream::Header& h) {
     for (int c = 0; c < h.dim_out; ++c) names.push_back("V" + std::to_string(c));
   }
   return names;
-}
-
-// The most common step between consecutive distinct values of one
-// coordinate (the median step: columns missing here and there, or a sample
-// off the grid, do not move it), and the distinct values' first and last.
-struct AxisExtent {
-  double first = 0, last = 0, step = 0;  // step 0: one distinct value
-};
-
-AxisExtent axis_extent(const std::vector<double>& coords, int axis) {
-  const std::size_t n = coords.size() / 2;
-  // A grid repeats each value many times: a small table of the values last
-  // seen, by hash, leaves about one copy of each to sort.
-  constexpr int kBits = 12;
-  std::array<std::uint64_t, std::size_t{1} << kBits> seen;
-  seen.fill(0x7ff8dead0000beefu);  // a NaN: never a coordinate's bits
-  std::vector<double> v;
-  for (std::size_t s = 0; s < n; ++s) {
-    const double x = coords[2 * s + axis];
-    const auto bits = std::bit_cast<std::uint64_t>(x);
-    auto& slot = seen[(bits * 0x9e3779b97f4a7c15u) >> (64 - kBits)];
-    if (slot == bits) continue;
-    slot = bits;
-    v.push_back(x);
-  }
-  std::sort(v.begin(), v.end());
-  AxisExtent e{v.front(), v.back(), 0};
-  // Values closer than this are one value written with different roundings.
-  const double same = 1e-12 * std::max({1.0, std::abs(e.first), std::abs(e.last)});
-  std::vector<double> gaps;
-  double previous = v.front();
-  for (double x : v)
-    if (x - previous > same) {
-      gaps.push_back(x - previous);
-      previous = x;
-    }
-  if (gaps.empty()) return e;
-  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
-  e.step = gaps[gaps.size() / 2];
-  // The step that spans first to last in whole steps, which the median of
-  // rounded gaps only approximates.
-  const double steps = std::nearbyint((e.last - e.first) / e.step);
-  if (steps >= 1 && steps < kMaxExrSide) e.step = (e.last - e.first) / steps;
-  return e;
-}
-
-// One axis of a layout: the lattice's own cells, or ALTA's.
-struct Axis {
-  int cells = 0;
-  double min = 0, max = 0;
-};
-
-std::optional<Axis> own_axis(const AxisExtent& e) {
-  if (e.step == 0) return Axis{1, e.first, e.first};
-  const double steps = std::nearbyint((e.last - e.first) / e.step);
-  if (!(steps + 1 <= kMaxExrSide)) return std::nullopt;
-  return Axis{static_cast<int>(steps) + 1, e.first - e.step / 2, e.last + e.step / 2};
-}
-
-std::optional<Axis> alta_axis(const AxisExtent& e, double lo, double hi) {
-  if (e.step == 0) return Axis{1, lo, hi};
-  const double cells = std::nearbyint((hi - lo) / e.step);
-  if (!(cells >= 1 && cells <= kMaxExrSide)) return std::nullopt;
-  return Axis{static_cast<int>(cells), lo, hi};
-}
-
-// Whether every sample is on a pixel of l.
-bool fits(const ImageLayout& l, const std::vector<double>& coords) {
-  for (std::size_t s = 0; s < coords.size() / 2; ++s)
-    if (!pixel_of(l, {coords[2 * s], coords[2 * s + 1]})) return false;
-  return true;
-}
-
-// Where a sample lies between the centres of an axis, for a message.
-std::string offset_text(double x, double lo, double hi, int cells, const char* what) {
-  if (hi == lo) return std::string(what) + " is not " + format_double(lo) + " like the others'";
-  const double f = (x - lo) * cells / (hi - lo) - 0.5;
-  const double frac = std::abs(f - std::nearbyint(f));
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", frac);
-  return std::string(what) + " lies " + buf + " of a pixel from the nearest centre";
 }
 
 }  // namespace
@@ -267,83 +187,18 @@ void ExrWriter::finish() {
   const std::size_t n = summary_.samples;
   if (n == 0) throw DataError("the dataset holds no sample, and an image needs at least one");
   const param::Parametrization p = header_.parametrization;
-
-  // The grid: ALTA's layout when the samples' lattice is the whole of it,
-  // the lattice's own otherwise.
-  const AxisExtent e0 = axis_extent(coords_, 0), e1 = axis_extent(coords_, 1);
-  const ImageLayout alta = default_image_layout(p, 1, 1);
-  const auto own0 = own_axis(e0), own1 = own_axis(e1);
-  const auto alta0 = alta_axis(e0, alta.min[0], alta.max[0]);
-  const auto alta1 = alta_axis(e1, alta.min[1], alta.max[1]);
-  ImageLayout layout;
-  bool chosen = false;
-  if (own0 && own1 && alta0 && alta1 && alta0->cells == own0->cells &&
-      alta1->cells == own1->cells) {
-    layout = default_image_layout(p, alta0->cells, alta1->cells);
-    chosen = fits(layout, coords_);
-    summary_.alta_layout = chosen;
-  }
-  if (!chosen) {
-    if (!own0 || !own1 || static_cast<std::uint64_t>(own0->cells) * own1->cells > kMaxExrPixels)
-      throw DataError("the samples are not on a regular grid of at most " +
-                      std::to_string(kMaxExrSide) + " x " + std::to_string(kMaxExrSide) +
-                      " pixels: their distinct x0 run from " + format_double(e0.first) + " to " +
-                      format_double(e0.last) + " and x1 from " + format_double(e1.first) + " to " +
-                      format_double(e1.last) + " with no common step");
-    layout = {p, own0->cells, own1->cells, {own0->min, own1->min}, {own0->max, own1->max}};
-  }
+  const SampleGrid grid = place_on_grid(p, coords_, "cannot write an OpenEXR image");
+  std::vector<double>().swap(coords_);
+  const ImageLayout& layout = grid.layout;
   summary_.layout = layout;
+  summary_.alta_layout = grid.kind == GridKind::kAltaLayout;
+  summary_.grid = describe_grid(grid);
+  summary_.moved = grid.moved;
+  summary_.axes_recorded = grid.axes_recorded;
   const int W = layout.width, H = layout.height;
-
-  // Every sample on a pixel of its own, and one position per column and row.
-  std::vector<double> column_formula(W), row_formula(H);
-  for (int i = 0; i < W; ++i) column_formula[i] = pixel_position(layout, i, 0)[0];
-  for (int j = 0; j < H; ++j) row_formula[j] = pixel_position(layout, 0, j)[1];
-  std::vector<double> column(W, std::numeric_limits<double>::quiet_NaN());
-  std::vector<double> row(H, std::numeric_limits<double>::quiet_NaN());
-  std::vector<std::uint32_t> owner(static_cast<std::size_t>(W) * H, 0);
-  for (std::size_t s = 0; s < n; ++s) {
-    const double* x = &coords_[2 * s];
-    const auto px = pixel_of(layout, {x[0], x[1]});
-    if (!px) {
-      const bool column_off =
-          !pixel_of({p, W, 1, {layout.min[0], 0}, {layout.max[0], 1}}, {x[0], 0.5});
-      throw DataError("cannot write an OpenEXR image: " + sample_name(s, x) +
-                      " is not on the grid of the others (" + size_name(layout) + " pixels from " +
-                      format_double(column_formula[0]) + ", " + format_double(row_formula[0]) +
-                      " to " + format_double(column_formula[W - 1]) + ", " +
-                      format_double(row_formula[H - 1]) + "): its " +
-                      (column_off ? offset_text(x[0], layout.min[0], layout.max[0], W, "x0")
-                                  : offset_text(x[1], layout.min[1], layout.max[1], H, "x1")));
-    }
-    const std::size_t cell = static_cast<std::size_t>(px->j) * W + px->i;
-    if (owner[cell])
-      throw DataError("cannot write an OpenEXR image: " +
-                      sample_name(owner[cell] - 1, &coords_[2 * (owner[cell] - 1)]) + " and " +
-                      sample_name(s, x) + " are on the same pixel (" + std::to_string(px->i) +
-                      ", " + std::to_string(px->j) + ") of the " + size_name(layout) + " image");
-    owner[cell] = static_cast<std::uint32_t>(s + 1);
-    bool moved = false;
-    if (std::isnan(column[px->i]))
-      column[px->i] = x[0];
-    else
-      moved |= column[px->i] != x[0];
-    if (std::isnan(row[px->j]))
-      row[px->j] = x[1];
-    else
-      moved |= row[px->j] != x[1];
-    summary_.moved += moved;
-  }
-  bool exact = true;
-  for (int i = 0; i < W; ++i) {
-    if (std::isnan(column[i])) column[i] = column_formula[i];
-    exact &= column[i] == column_formula[i];
-  }
-  for (int j = 0; j < H; ++j) {
-    if (std::isnan(row[j])) row[j] = row_formula[j];
-    exact &= row[j] == row_formula[j];
-  }
-  summary_.axes_recorded = !exact;
+  const auto& owner = grid.owner;
+  const auto& column = grid.columns;
+  const auto& row = grid.rows;
 
   // Pixels no sample reached: refused, or given the fill value.
   for (int j = 0; j < H; ++j)
@@ -351,17 +206,14 @@ void ExrWriter::finish() {
       if (owner[static_cast<std::size_t>(j) * W + i]) continue;
       if (!options_.fill) {
         const double x[2] = {column[i], row[j]};
-        std::string where = layout == default_image_layout(p, W, H)
-                                ? "ALTA's layout of " + std::string(param::name(p))
-                                : "the samples' own grid";
         std::string outside;
         if (!in_parametrization_range(p, {x[0], x[1]}))
           outside = "; it is outside " + std::string(param::name(p)) + "'s range (" +
                     describe_parametrization_range(p) + "), whose pixels readers drop";
         throw DataError("cannot write an OpenEXR image: pixel (" + std::to_string(i) + ", " +
                         std::to_string(j) + ") " + at(x) + " of the " + size_name(layout) +
-                        " image (" + where + ") has no sample" + outside + "; " + field("fill") +
-                        " gives such pixels a value");
+                        " image (" + summary_.grid + ") has no sample" + outside + "; " +
+                        field("fill") + " gives such pixels a value");
       }
       ++summary_.filled;
     }

@@ -1,9 +1,10 @@
 // OpenEXR images of 2-D datasets: one pixel per sample of a regular grid.
 //
-// The writer places each sample of a 2-D dataset in a pixel (image_layout.h):
-// the grid is worked out from the samples, whose distinct values of each
-// coordinate must lie on a regular lattice; it is ALTA's layout of the
-// parametrization when the samples fit it, otherwise the lattice's own.
+// The writer places each sample of a 2-D dataset in a pixel of the grid
+// sample_grid.h works out from the samples: ALTA's layout of the
+// parametrization when the samples fit it, otherwise their own regular
+// lattice, otherwise their rectilinear grid (MERL's theta_h bins), whose
+// column and row positions the image records.
 // Channels are R, G, B for RGB (and XYZ, with the chromaticities OpenEXR
 // prescribes for it), Y for one value, and one channel per wavelength for
 // spectral data, named as Fichet, Pacanowski and Wilkie's "An OpenEXR Layout
@@ -66,6 +67,7 @@ struct ExrWriteOptions {
 struct ExrWriteSummary {
   ImageLayout layout;
   bool alta_layout = false;  // ALTA's layout of the parametrization
+  std::string grid;          // which grid, for messages (describe_grid)
   std::size_t samples = 0;
   std::size_t filled = 0;  // pixels given the fill value
   // Samples within tolerance of their pixel's column (or row) position,
