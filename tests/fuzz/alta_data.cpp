@@ -31,6 +31,7 @@ void round_trip(const Dataset& d, const char* form) {
     alta::stream::Header h = d.header;
     h.sample_count = d.samples.size();
     alta::stream::copy_dataset(h, d.samples, writer);
+    if constexpr (requires { writer.write(); }) writer.write();  // what it held back
   }
   alta::stream::SampleCollector again;
   alta::fuzz::CheckingSink sink({.finite = true, .ordered_bounds = true}, &again);

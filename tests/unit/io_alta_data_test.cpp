@@ -36,6 +36,7 @@ std::string write_text(const SampleCollector::Dataset& d, bool binary = false) {
     w.begin(d.header);
     w.append(d.samples.view());
     w.finish();
+    w.write();
   } else {
     AltaTextWriter w(fd, f.path());
     w.begin(d.header);

@@ -77,6 +77,7 @@ std::string write_merl(const SampleCollector::Dataset& d, MerlWriteSummary* s = 
   w.begin(d.header);
   w.append(d.samples.view());
   w.finish();
+  w.write();
   ::close(fd);
   if (s) *s = w.summary();
   return out.read();

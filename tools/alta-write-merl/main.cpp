@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
     alta::io::MerlWriter writer(tool.output_fd());
     if (alta::stream::copy_datasets(tool.input_stream(), writer) == 0)
       throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+    // Only now is the stream known whole, up to its closing frame.
+    writer.write();
     const auto& s = writer.summary();
     tool.verbose("placed " + std::to_string(s.samples) + " samples in " +
                  std::to_string(s.cells_filled) + " of " + std::to_string(alta::io::kMerlCells) +

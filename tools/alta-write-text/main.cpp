@@ -13,14 +13,17 @@ struct Options {
 };
 
 void run(alta::cli::Tool& tool, const Options& o) {
+  std::unique_ptr<alta::io::AltaBinaryWriter> binary;
   std::unique_ptr<alta::stream::SampleSink> writer;
   if (o.binary)
-    writer = std::make_unique<alta::io::AltaBinaryWriter>(tool.output_fd());
+    binary = std::make_unique<alta::io::AltaBinaryWriter>(tool.output_fd());
   else
     writer = std::make_unique<alta::io::AltaTextWriter>(tool.output_fd());
-  auto sink = tool.with_history(*writer);
+  auto sink = tool.with_history(binary ? *binary : *writer);
   if (alta::stream::copy_datasets(tool.input_stream(), *sink) == 0)
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+  // Only now is the stream known whole, up to its closing frame.
+  if (binary) binary->write();
 }
 
 }  // namespace

@@ -147,13 +147,18 @@ void AltaBinaryWriter::write_header(std::uint64_t count) {
 
 void AltaBinaryWriter::append(const stream::SampleView& v) {
   stream::check_samples(v, written_, "cannot write ALTA binary data", "ALTA binary files");
+  if (v.count == 0) return;
   FdWriter& to = spool_ ? *spool_ : out_;
+  to.write(last_);
   const std::size_t din = static_cast<std::size_t>(v.dim_in);
   const std::size_t dout = static_cast<std::size_t>(v.dim_out);
-  for (std::size_t i = 0; i < v.count; ++i) {
+  for (std::size_t i = 0; i + 1 < v.count; ++i) {
     to.write(v.inputs.data() + i * din, din * sizeof(double));
     to.write(v.values.data() + i * dout, dout * sizeof(double));
   }
+  const std::size_t i = v.count - 1;
+  last_.assign(reinterpret_cast<const char*>(v.inputs.data() + i * din), din * sizeof(double));
+  last_.append(reinterpret_cast<const char*>(v.values.data() + i * dout), dout * sizeof(double));
   written_ += v.count;
 }
 
@@ -174,6 +179,13 @@ void AltaBinaryWriter::finish() {
     ::close(spool_fd_);
     spool_fd_ = -1;
   }
+  finished_ = true;
+}
+
+void AltaBinaryWriter::write() {
+  if (!finished_) throw DataError("no dataset was given to make an ALTA binary file of");
+  out_.write(last_);
+  last_.clear();
   out_.flush();
 }
 

@@ -210,7 +210,10 @@ void MerlWriter::append(const stream::SampleView& v) {
   }
 }
 
-void MerlWriter::finish() {
+void MerlWriter::finish() { finished_ = true; }
+
+void MerlWriter::write() {
+  if (!finished_) throw DataError("no dataset was given to make a MERL file of");
   FdWriter out(fd_, name_);
   const std::int32_t dims[3] = {kMerlThetaHBins, kMerlThetaDBins, kMerlPhiDBins};
   unsigned char le[12];

@@ -60,6 +60,10 @@ struct MerlWriteSummary {
 // RUSIN_TH_TD_PD first), cells no sample reaches are written as -1, and
 // values are unscaled so that reading the written file gives back exactly
 // the values written (the raw numbers within a few ulps: see SPEC.md).
+// finish() completes the cells; write() then writes the file on fd. A tool
+// calls write() once its input has ended as a stream must (its closing
+// frame read), so that an upstream failure after the dataset's end never
+// leaves a whole file downstream.
 class MerlWriter : public stream::SampleSink {
  public:
   explicit MerlWriter(int fd, std::string name = "stdout");
@@ -67,6 +71,8 @@ class MerlWriter : public stream::SampleSink {
   void begin(const stream::Header& header) override;
   void append(const stream::SampleView& samples) override;
   void finish() override;
+  // Writes the file finish() completed. Throws DataError when there is none.
+  void write();
   const MerlWriteSummary& summary() const { return summary_; }
 
  private:
@@ -78,6 +84,7 @@ class MerlWriter : public stream::SampleSink {
   std::vector<double> scratch_, coords_;
   MerlWriteSummary summary_;
   int datasets_ = 0;
+  bool finished_ = false;
 };
 
 }  // namespace alta::io
