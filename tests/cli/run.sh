@@ -485,6 +485,11 @@ expect_error "stream where ALTA text is expected" 65 alta-read-text "alta stream
   'alta-read-text "$SMALL"'
 expect_error "MERL file where ALTA text is expected" 65 alta-read-text "alta-read-merl" \
   'alta-read-text "$T/in/merl-zero.binary"'
+expect_error "a wavelength that is not a number of nanometres" 65 alta-read-text \
+  "wavelength 2 is nan; a wavelength is a positive, finite number of nanometres" \
+  'printf "#DIM 2 3\n#PARAM_IN RUSIN_TH_TD\n#WAVELENGTHS 400 nan 600\n0.1 0.2 1 2 3\n" | alta-read-text'
+expect_error "a negative wavelength" 65 alta-read-text "wavelength 1 is -400" \
+  'printf "#DIM 2 1\n#PARAM_IN RUSIN_TH_TD\n#WAVELENGTHS -400\n0.1 0.2 1\n" | alta-read-text'
 expect_error "empty ALTA text" 65 alta-read-text "empty" \
   'alta-read-text < "$T/in/empty"'
 

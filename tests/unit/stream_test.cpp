@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <thread>
 
 #include "alta/error.h"
@@ -409,6 +410,27 @@ TEST(Header, ValidatesDimensions) {
   EXPECT_THROW(h.validate(), DataError);  // no wavelengths
   h.wavelengths = {400, 500, 600};
   EXPECT_NO_THROW(h.validate());
+}
+
+TEST(Header, WavelengthsArePositiveFiniteNanometres) {
+  Header h = rgb_header();
+  h.output_kind = param::OutputKind::kSpectral;
+  const auto message = [&](double w) -> std::string {
+    h.wavelengths = {400, w, 600};
+    try {
+      h.validate();
+    } catch (const DataError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(message(std::nan("")),
+            "wavelength 2 is nan; a wavelength is a positive, finite number of nanometres");
+  EXPECT_EQ(message(-550),
+            "wavelength 2 is -550; a wavelength is a positive, finite number of nanometres");
+  EXPECT_NE(message(0), "accepted");
+  EXPECT_NE(message(HUGE_VAL), "accepted");
+  EXPECT_EQ(message(412.5), "accepted");
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #include "alta/stream/header.h"
 
+#include <cmath>
 #include <string>
 
 #include "alta/error.h"
+#include "util/text.h"
 
 namespace alta::stream {
 
@@ -39,6 +41,11 @@ void Header::validate() const {
                     std::to_string(wavelengths.size()) + " wavelengths");
   if (output_kind != param::OutputKind::kSpectral && !wavelengths.empty())
     throw DataError("wavelengths are given for data that is not spectral");
+  for (std::size_t k = 0; k < wavelengths.size(); ++k)
+    if (!(wavelengths[k] > 0) || !std::isfinite(wavelengths[k]))
+      throw DataError("wavelength " + std::to_string(k + 1) + " is " +
+                      util::shortest_number(wavelengths[k]) +
+                      "; a wavelength is a positive, finite number of nanometres");
   if ((output_kind == param::OutputKind::kRgb || output_kind == param::OutputKind::kXyz) &&
       dim_out != 3)
     throw DataError(std::string(param::name(output_kind)) + " data must have 3 values, not " +

@@ -4,15 +4,12 @@
 #include <cmath>
 
 #include "alta/error.h"
+#include "util/text.h"
 
 namespace alta::stream {
 namespace {
 
-std::string number(double x) {
-  if (std::isnan(x)) return "nan";  // its sign means nothing
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
-}
+using util::shortest_number;
 
 // Index of the first non-finite number of a, or a.size().
 std::size_t first_not_finite(std::span<const double> a) {
@@ -55,23 +52,24 @@ std::optional<SampleFault> find_fault(const SampleView& v) {
 std::string describe(const SampleFault& f, const SampleView& v, std::size_t before) {
   std::string s = "sample " + std::to_string(before + f.sample + 1) + " (at ";
   const double* x = v.input(f.sample);
-  for (int k = 0; k < v.dim_in; ++k) s += (k ? ", " : "") + number(x[k]);
+  for (int k = 0; k < v.dim_in; ++k) s += (k ? ", " : "") + shortest_number(x[k]);
   s += "): ";
   const std::size_t c =
       f.sample * static_cast<std::size_t>(v.dim_out) + static_cast<std::size_t>(f.index);
   const std::string channel = " in channel " + std::to_string(f.index + 1);
   switch (f.kind) {
     case SampleFault::Kind::kCoordinate:
-      return s + "its coordinate " + std::to_string(f.index + 1) + " is " + number(x[f.index]);
+      return s + "its coordinate " + std::to_string(f.index + 1) + " is " +
+             shortest_number(x[f.index]);
     case SampleFault::Kind::kValue:
-      return s + "its value" + channel + " is " + number(v.values[c]);
+      return s + "its value" + channel + " is " + shortest_number(v.values[c]);
     case SampleFault::Kind::kLower:
-      return s + "its lower bound" + channel + " is " + number(v.lower[c]);
+      return s + "its lower bound" + channel + " is " + shortest_number(v.lower[c]);
     case SampleFault::Kind::kUpper:
-      return s + "its upper bound" + channel + " is " + number(v.upper[c]);
+      return s + "its upper bound" + channel + " is " + shortest_number(v.upper[c]);
     case SampleFault::Kind::kInvertedBounds:
-      return s + "its lower bound" + channel + ", " + number(v.lower[c]) +
-             ", is above its upper bound, " + number(v.upper[c]);
+      return s + "its lower bound" + channel + ", " + shortest_number(v.lower[c]) +
+             ", is above its upper bound, " + shortest_number(v.upper[c]);
   }
   return s;
 }

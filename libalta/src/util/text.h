@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -13,6 +15,14 @@ inline bool iequals(std::string_view a, std::string_view b) {
            return std::tolower(static_cast<unsigned char>(x)) ==
                   std::tolower(static_cast<unsigned char>(y));
          });
+}
+
+// x in the shortest form that reads back to it, for messages of the
+// modules below io (whose number_format.h writes files).
+inline std::string shortest_number(double x) {
+  if (std::isnan(x)) return "nan";  // its sign means nothing
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
 inline std::string_view trim(std::string_view s) {
