@@ -485,6 +485,12 @@ expect_error "stream where ALTA text is expected" 65 alta-read-text "alta stream
   'alta-read-text "$SMALL"'
 expect_error "MERL file where ALTA text is expected" 65 alta-read-text "alta-read-merl" \
   'alta-read-text "$T/in/merl-zero.binary"'
+# Formats are told by the words their lines start with, not by the same
+# words quoted in a note or a history entry.
+expect_output "a data file that quotes #FUNC in a note" "samples:         1" \
+  'printf "#DIM 2 1\n#PARAM_IN RUSIN_TH_TD\n#NOTE taken from a #FUNC block\n0.1 0.2 1\n" | alta-read-text | alta-info | grep "^samples:"'
+expect_error "a function file is not data" 65 alta-read-text "an ALTA function file" \
+  'printf "#ALTA FUNC HEADER\n#DIM 2 1\n#ALTA HEADER END\n#FUNC nonlinear_diffuse\n" | alta-read-text'
 expect_error "a wavelength that is not a number of nanometres" 65 alta-read-text \
   "wavelength 2 is nan; a wavelength is a positive, finite number of nanometres" \
   'printf "#DIM 2 3\n#PARAM_IN RUSIN_TH_TD\n#WAVELENGTHS 400 nan 600\n0.1 0.2 1 2 3\n" | alta-read-text'

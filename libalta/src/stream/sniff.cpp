@@ -26,6 +26,21 @@ bool mostly_text(std::string_view b) {
   return !b.empty() && printable == b.size();
 }
 
+// Whether a line of head starts with word, after blanks: a directive, told
+// apart from the same word inside a comment or a value (a history entry or
+// a note may quote "#FUNC " or "#DIM").
+bool has_line_starting(std::string_view head, std::string_view word) {
+  for (std::size_t at = 0; at < head.size();) {
+    std::size_t end = head.find('\n', at);
+    if (end == std::string_view::npos) end = head.size();
+    std::size_t i = at;
+    while (i < end && (head[i] == ' ' || head[i] == '\t')) ++i;
+    if (starts_with(head.substr(i, end - i), word)) return true;
+    at = end + 1;
+  }
+  return false;
+}
+
 }  // namespace
 
 ContentGuess guess_content(std::string_view b) {
@@ -41,22 +56,20 @@ ContentGuess guess_content(std::string_view b) {
   // count (stored minus one), then the first segment's size in words.
   if (b.size() >= 8 && le32(b, 0) < 512 && le32(b, 4) > 0 && le32(b, 4) < (1u << 28))
     return ContentGuess::kAltaStream;
-  // JSON before the text formats, which are told by words anywhere in the
-  // head: a JSON model's history or metadata may hold "#FUNC " or "#DIM",
-  // and no file of those formats starts with '{'.
+  // JSON before the text formats, which are told by the words their lines
+  // start with: a JSON model's history or metadata may hold "#FUNC " or
+  // "#DIM", and no file of those formats starts with '{'.
   std::size_t i = 0;
   while (i < b.size() && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
   if (i < b.size() && b[i] == '{') return ContentGuess::kJson;
   std::string_view head = b.substr(0, 4096);
-  if (head.find("#ALTA FUNC") != std::string_view::npos ||
-      head.find("#ALTA_FUNC") != std::string_view::npos ||
-      head.find("#FUNC ") != std::string_view::npos)
+  if (has_line_starting(head, "#ALTA FUNC") || has_line_starting(head, "#ALTA_FUNC") ||
+      has_line_starting(head, "#FUNC "))
     return ContentGuess::kAltaFunction;
-  if (head.find("#FORMAT binary") != std::string_view::npos) return ContentGuess::kAltaBinary;
-  if (head.find("#DIM") != std::string_view::npos || starts_with(b, "#ALTA"))
-    return ContentGuess::kAltaText;
-  if (head.find("\nVARS") != std::string_view::npos || starts_with(b, "NAME") ||
-      head.find("\nREFLECTANCE") != std::string_view::npos)
+  if (has_line_starting(head, "#FORMAT binary")) return ContentGuess::kAltaBinary;
+  if (has_line_starting(head, "#DIM") || starts_with(b, "#ALTA")) return ContentGuess::kAltaText;
+  if (has_line_starting(head, "VARS") || starts_with(b, "NAME") ||
+      has_line_starting(head, "REFLECTANCE"))
     return ContentGuess::kAstm;
   if (b[0] == '#') return ContentGuess::kAltaText;
   if (mostly_text(head)) return ContentGuess::kOtherText;
