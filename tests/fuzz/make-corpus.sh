@@ -17,7 +17,7 @@ export PATH=$bin:$PATH
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/alta-corpus.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function}
+mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr}
 
 # ALTA data: the two small fixtures as they are, the first rows of the
 # others, and a file of each kind the reader tells apart.
@@ -96,3 +96,18 @@ open('full-size-wrong-dimensions.seed', 'wb').write(b'\x01' + struct.pack('<3i',
 open('short.seed', 'wb').write(b'\x00' + dims + cells(1.0, 2.0))
 open('text.seed', 'wb').write(b'\x00#DIM 3 3\n0 0 0 1 1 1\n')
 EOF
+
+# OpenEXR: the first byte chooses the reader's options (exr.cpp), 0 for
+# none. Images of tests/data/make-exr.py (another program's), one read as
+# COS_TH_TD with its pixels outside the range kept, and what alta-write-exr
+# makes of rgba's pixels (half and zip; float, none and --fill).
+cd "$scratch"
+for kind in rgba y spectral tiled; do
+  python3 "$data/make-exr.py" "$kind" "$kind.exr"
+  { printf '\x00'; cat "$kind.exr"; } >"$out/exr/$kind.seed"
+done
+{ printf '\x05'; cat rgba.exr; } >"$out/exr/rgba-projected.seed"
+alta-read-exr --keep-invalid rgba.exr | alta-write-exr >alta-half.exr
+{ printf '\x01'; cat alta-half.exr; } >"$out/exr/alta-half-zip.seed"
+alta-read-exr rgba.exr | alta-write-exr --float --compression none --fill 0 >alta-float.exr
+{ printf '\x00'; cat alta-float.exr; } >"$out/exr/alta-float-filled.seed"

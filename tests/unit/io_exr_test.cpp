@@ -650,6 +650,52 @@ TEST(Exr, HugeDataWindowInATinyFileCostsNothing) {
   expect_read_or_alta_error(raw, "uncompressed lines 65284 pixels wide");
 }
 
+// An image whose attribute attr (of type type) holds extra bytes at the end
+// of its value, its size grown to hold them.
+std::string with_extra_bytes(std::string image, const std::string& attr, const std::string& type,
+                             const std::string& extra) {
+  const std::string key = attr + '\0' + type + '\0';
+  const std::size_t at = image.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t size_at = at + key.size();
+  std::int32_t size;
+  std::memcpy(&size, image.data() + size_at, 4);
+  image.insert(size_at + 4 + static_cast<std::size_t>(size), extra);
+  size += static_cast<std::int32_t>(extra.size());
+  std::memcpy(image.data() + size_at, &size, 4);
+  return image;
+}
+
+TEST(Exr, AttributeValuesFillTheirSizeExactly) {
+  // OpenEXR reads a channel list up to its empty name, whatever its size
+  // says, and then the next attribute from there: bytes after the list
+  // that look like an attribute of an unknown type and a size of 800 MB
+  // made it allocate that much (found by the fuzz target).
+  const std::string image = small_image();
+  const std::string fake_attribute("\x7f\xfc\xda\0\0\x00\x00\x94\x2f", 9);
+  const std::string chlist = with_extra_bytes(image, "channels", "chlist", fake_attribute);
+  ASSERT_FALSE(chlist.empty());
+  TempFile f("extra.exr");
+  f.write(chlist);
+  SampleCollector c;
+  EXPECT_NE(error_of([&] { read_exr(f.path(), c); })
+                .find("is a corrupt OpenEXR image: attribute channels (chlist) does not fill its "
+                      "size of "),
+            std::string::npos);
+  // Values of a fixed size, and string vectors, likewise.
+  f.write(with_extra_bytes(image, "displayWindow", "box2i", std::string(4, '\0')));
+  EXPECT_NE(error_of([&] {
+              read_exr(f.path(), c);
+            }).find("attribute displayWindow (box2i) does not fill its size of 20 bytes"),
+            std::string::npos);
+  f.write(with_extra_bytes(image, "alta.channels", "stringvector", std::string("\x05\0\0\0R", 5)));
+  EXPECT_NE(error_of([&] {
+              read_exr(f.path(), c);
+            }).find("attribute alta.channels (stringvector) does not fill its size"),
+            std::string::npos);
+  expect_read_or_alta_error(chlist, "a channel list followed by an attribute's bytes");
+}
+
 TEST(Exr, NotAnImage) {
   TempFile f("x");
   f.write("#DIM 2 1\n0 0 1\n");

@@ -89,6 +89,7 @@ class HeaderParser {
       if (size < 0) corrupt("attribute " + attr + " has a negative size");
       if (static_cast<std::size_t>(size) > b_.size() - pos_) truncated("attribute " + attr);
       const auto* value = bytes(static_cast<std::size_t>(size));
+      check_extent(attr, type, value, static_cast<std::size_t>(size));
       if (attr == "dataWindow") {
         if (type != "box2i" || size != 16) corrupt("its dataWindow is not a box2i");
         f.x_min = le32(value);
@@ -118,6 +119,55 @@ class HeaderParser {
       corrupt("its compression " + std::to_string(f.compression) + " is none of OpenEXR's");
     if (f.tiled && f.tile_x == 0) corrupt("it is tiled, and its header says nothing of the tiles");
     return f;
+  }
+
+  // OpenEXR reads the values of its own types by what they hold, not by
+  // the size their attribute declares: a value that holds more or less
+  // than its size would set OpenEXR reading the rest of the header from
+  // another place than this parser, where a size could claim anything.
+  // The two agree when every value of those types fills its size exactly.
+  void check_extent(const std::string& attr, const std::string& type, const unsigned char* value,
+                    std::size_t size) const {
+    static constexpr std::pair<const char*, std::size_t> kFixed[] = {
+        {"box2i", 16},    {"box2f", 16},   {"v2i", 8},      {"v2f", 8},
+        {"v2d", 16},      {"v3i", 12},     {"v3f", 12},     {"v3d", 24},
+        {"m33f", 36},     {"m33d", 72},    {"m44f", 64},    {"m44d", 128},
+        {"int", 4},       {"float", 4},    {"double", 8},   {"compression", 1},
+        {"lineOrder", 1}, {"envmap", 1},   {"tiledesc", 9}, {"chromaticities", 32},
+        {"keycode", 28},  {"timecode", 8}, {"rational", 8}, {"deepImageState", 1}};
+    const auto wrong = [&] {
+      corrupt("attribute " + attr + " (" + type + ") does not fill its size of " +
+              std::to_string(size) + " bytes");
+    };
+    for (const auto& [name, bytes] : kFixed)
+      if (type == name && size != bytes) wrong();
+    if (type == "chlist") {
+      // Channels, each a name, its NUL and 16 bytes, then an empty name.
+      std::size_t k = 0;
+      while (k < size && value[k] != 0) {
+        const void* nul = std::memchr(value + k, 0, size - k);
+        if (!nul) wrong();
+        k = static_cast<std::size_t>(static_cast<const unsigned char*>(nul) - value) + 1 + 16;
+      }
+      if (k + 1 != size) wrong();
+    } else if (type == "stringvector") {
+      // Strings, each a 4-byte length and its bytes.
+      std::size_t k = 0;
+      while (k < size) {
+        if (size - k < 4) wrong();
+        const std::int32_t n = le32(value + k);
+        if (n < 0 || static_cast<std::size_t>(n) > size - k - 4) wrong();
+        k += 4 + static_cast<std::size_t>(n);
+      }
+    } else if (type == "preview") {
+      // Its width and height, then 4 bytes a pixel.
+      if (size < 8) wrong();
+      const auto w = static_cast<std::uint64_t>(static_cast<std::uint32_t>(le32(value)));
+      const auto h = static_cast<std::uint64_t>(static_cast<std::uint32_t>(le32(value + 4)));
+      if (w > size || h > size || w * h * 4 + 8 != size) wrong();
+    } else if (type == "floatvector" && size % 4) {
+      wrong();
+    }
   }
 
   [[noreturn]] void corrupt(const std::string& what) const {
