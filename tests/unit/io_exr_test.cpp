@@ -531,6 +531,27 @@ TEST(Exr, TiledImagesReadAsScanLines) {
   EXPECT_EQ(sa.datasets().at(0).samples.inputs(), sb.datasets().at(0).samples.inputs());
 }
 
+TEST(Exr, HugeTilesInATinyFileCostNothing) {
+  // OpenEXR decodes a tile into a buffer of a whole tile: a 4 x 4 image of
+  // tiles 9730 x 20736 pixels made it allocate 1.2 GB (found by the fuzz
+  // target).
+  TempFile f("tiles.exr");
+  const auto value = [](int x, int y, int c) { return 0.5f * x - y + 0.125f * c; };
+  test::exr::write_flat(f.path(), 4, 4, {{"R"}, {"G"}, {"B"}}, value, Imf::NO_COMPRESSION, true);
+  std::string image = f.read();
+  const std::string key = std::string("tiles") + '\0' + "tiledesc" + '\0';
+  const std::size_t at = image.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::uint32_t tiles[2] = {9730, 20736};
+  std::memcpy(image.data() + at + key.size() + 4, tiles, sizeof tiles);
+  f.write(image);
+  SampleCollector c;
+  EXPECT_NE(error_of([&] {
+              read_exr(f.path(), c);
+            }).find("its tiles of 9730 x 20736 pixels would take 1210567680 bytes each"),
+            std::string::npos);
+}
+
 TEST(Exr, DeepAndMultiPartFilesAreRefused) {
   TempFile f("x.exr");
   test::exr::write_deep(f.path());

@@ -261,6 +261,16 @@ void check_claims(const HeaderFacts& f, std::size_t file_bytes, const HeaderPars
       parser.corrupt("its tiles of " + std::to_string(f.tile_x) + " x " + std::to_string(f.tile_y) +
                      " pixels are not plausible");
     if (f.level_mode > 2) parser.corrupt("its tiles' level mode is none of OpenEXR's");
+    // OpenEXR decodes a tile at a time into a buffer of a whole tile,
+    // however small the image.
+    std::uint64_t tile_bytes = 0;
+    for (const auto& c : f.channels)
+      tile_bytes += (c.type == 1 ? 2u : 4u) * std::uint64_t{f.tile_x} * f.tile_y;
+    if (tile_bytes > kDecodedFloor + kDecodedPerFileByte * file_bytes)
+      throw DataError(
+          name + " is a corrupt OpenEXR image: its tiles of " + std::to_string(f.tile_x) + " x " +
+          std::to_string(f.tile_y) + " pixels would take " + std::to_string(tile_bytes) +
+          " bytes each, far more than its " + std::to_string(file_bytes) + " bytes can hold");
     blocks = static_cast<std::uint64_t>((w + f.tile_x - 1) / f.tile_x) *
              static_cast<std::uint64_t>((h + f.tile_y - 1) / f.tile_y);
   } else {
