@@ -369,7 +369,10 @@ TEST(RationalData, RejectsBadSamples) {
       RationalData::from_samples(header_of(1, 1, true), b);
       FAIL() << "lower > upper accepted";
     } catch (const DataError& e) {
-      EXPECT_NE(std::string(e.what()).find("sample 1, channel 1"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()),
+                "cannot fit the data: sample 1 (at 1): its lower bound in channel 1, 3, is above "
+                "its upper bound, 2; the samples of a fit cannot hold a lower bound above its "
+                "upper bound");
     }
   }
   for (double bad : {NAN, INFINITY, -INFINITY}) {
@@ -380,6 +383,13 @@ TEST(RationalData, RejectsBadSamples) {
     const double lo = 0;
     bounds.push_back(&x, &y, &lo, &bad);
     EXPECT_THROW(RationalData::from_samples(header_of(1, 1, false), values), DataError);
+    try {
+      RationalData::from_samples(header_of(1, 1, false), values);
+    } catch (const DataError& e) {  // the second sample: numbered across the data
+      EXPECT_NE(std::string(e.what()).find("sample 2 (at 1): its value in channel 1 is "),
+                std::string::npos)
+          << e.what();
+    }
     EXPECT_THROW(RationalData::from_samples(header_of(1, 1, false), inputs), DataError);
     EXPECT_THROW(RationalData::from_samples(header_of(1, 1, true), bounds), DataError);
   }

@@ -5,6 +5,7 @@
 
 #include "alta/error.h"
 #include "alta/param/parametrization.h"
+#include "alta/stream/sample_check.h"
 #include "alta/stream/sink.h"
 
 namespace alta::fit {
@@ -21,16 +22,12 @@ void FitData::begin(const stream::Header& header) {
 
 void FitData::append(const stream::SampleView& v) {
   const std::size_t channels = static_cast<std::size_t>(v.dim_out);
+  stream::check_samples(v, samples_.count(), "cannot fit the data", "the samples of a fit");
   std::size_t done = 0;
   while (done < v.count) {
-    const std::size_t first = samples_.count();
     const SampleBlocks::Slice to = samples_.extend(v.count - done);
     const std::size_t n = to.count;
     const double* y = v.values.data() + done * channels;
-    for (std::size_t i = 0; i < n * channels; ++i)
-      if (!std::isfinite(y[i]))
-        throw DataError("sample " + std::to_string(first + i / channels + 1) +
-                        " has a value that is not finite; clip or fix the data before fitting");
     param::to_cartesian(header_.parametrization, v.inputs.data() + done * v.dim_in, n, to.inputs);
     std::copy(y, y + n * channels, to.values);
     done += n;

@@ -2,26 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
 #include "alta/error.h"
 #include "alta/stream/reader.h"
+#include "alta/stream/sample_check.h"
 #include "alta/stream/sink.h"
+#include "util/text.h"
 
 namespace alta::fit {
-namespace {
-
-std::string sample_name(std::size_t s) { return "sample " + std::to_string(s + 1); }
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
-}  // namespace
 
 void RationalData::begin(const stream::Header& header) {
   if (header.dim_in < 1)
@@ -39,43 +29,23 @@ void RationalData::append(const stream::SampleView& v) {
     throw DataError("a chunk's dimensions disagree with its dataset's header");
   const std::size_t din = static_cast<std::size_t>(dim_in());
   const std::size_t dout = static_cast<std::size_t>(channels());
+  stream::check_samples(v, samples_.count(), "cannot fit the data", "the samples of a fit");
   std::size_t done = 0;
   while (done < v.count) {
-    const std::size_t first = samples_.count();
     const SampleBlocks::Slice to = samples_.extend(v.count - done);
     const std::size_t n = to.count;
     const double* in = v.inputs.data() + done * din;
     const double* y = v.values.data() + done * dout;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
       for (std::size_t k = 0; k < din; ++k) {
-        const double x = in[i * din + k];
-        if (!std::isfinite(x))
-          throw DataError(sample_name(first + i) + " has coordinate " + std::to_string(k + 1) +
-                          " = " + number(x) + ", which is not finite; clip or fix the data");
-        input_min_[k] = std::min(input_min_[k], x);
-        input_max_[k] = std::max(input_max_[k], x);
+        input_min_[k] = std::min(input_min_[k], in[i * din + k]);
+        input_max_[k] = std::max(input_max_[k], in[i * din + k]);
       }
-      for (std::size_t c = 0; c < dout; ++c)
-        if (!std::isfinite(y[i * dout + c]))
-          throw DataError(sample_name(first + i) + " has value " + number(y[i * dout + c]) +
-                          " in channel " + std::to_string(c + 1) +
-                          ", which is not finite; clip or fix the data before fitting");
-    }
     std::copy(in, in + n * din, to.inputs);
     std::copy(y, y + n * dout, to.values);
     if (has_intervals()) {
       const double* lo = v.lower.data() + done * dout;
       const double* up = v.upper.data() + done * dout;
-      for (std::size_t i = 0; i < n * dout; ++i) {
-        if (std::isfinite(lo[i]) && std::isfinite(up[i]) && lo[i] <= up[i]) continue;
-        const std::string where =
-            sample_name(first + i / dout) + ", channel " + std::to_string(i % dout + 1);
-        if (!std::isfinite(lo[i]) || !std::isfinite(up[i]))
-          throw DataError(where + " has an interval bound that is not finite [" + number(lo[i]) +
-                          ", " + number(up[i]) + "]");
-        throw DataError(where + " has a lower bound " + number(lo[i]) + " above its upper bound " +
-                        number(up[i]) + "; swap or fix the bounds");
-      }
       std::copy(lo, lo + n * dout, to.lower);
       std::copy(up, up + n * dout, to.upper);
     }
@@ -97,7 +67,7 @@ RationalData RationalData::from_samples(const stream::Header& header,
 void RationalData::make_intervals(double dt, IntervalWidth width) {
   if (!std::isfinite(dt) || dt < 0)
     throw UsageError(field(width == IntervalWidth::kAbsolute ? "dt" : "dt_relative") +
-                     " must be a finite number at least 0, not " + number(dt));
+                     " must be a finite number at least 0, not " + util::shortest_number(dt));
   samples_.add_bounds();
   for (std::size_t b = 0; b < samples_.block_count(); ++b) {
     const stream::SampleView v = samples_.block(b);
