@@ -80,6 +80,11 @@ printf "$head"'#FUNC nonlinear_fresnel_schlick\nR 0.04\n#FUNC nonlinear_function
   >schlick-retroblinn.brdf
 printf "$head"'#FUNC nonlinear_fresnel_retroschlick\nR 0.1\n#FUNC nonlinear_function_retrobeckmann\nKs 1\na 0.3\n#FUNC nonlinear_function_diffuse\nkd 0.2\n' \
   >retroschlick-retrobeckmann.brdf
+# ALTA's rational functions: its Kirby2 fit (monomials, 1 coordinate), and
+# a Chebyshev one of 2 coordinates and 2 channels written here.
+cp "$shared/alta/Kirby2.brdf" .
+printf '#ALTA FUNC HEADER\n#CMD --func rational_function_chebychev\n#DIM 2 2\n#PARAM_IN STARK_2D\n#ALTA HEADER END\n\n#FUNC rational_function\n#MIN 0 0\n#MAX 1 1\n#NP 3\n#NQ 2\n0 0 0.5\n1 0 0.25\n0 1 -0.125\n0 0 1\n1 0 0.5\n#NP 3\n#NQ 2\n0 0 1\n1 0 2\n0 1 3\n0 0 1\n1 0 -0.25\n' \
+  >chebyshev.brdf
 
 # MERL: the first byte chooses how the rest becomes a file (merl.cpp).
 cd "$out/merl"

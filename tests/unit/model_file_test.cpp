@@ -99,5 +99,69 @@ TEST(AltaFunctionFile, RefusesMoreChannelsThanAModelHas) {
   EXPECT_NE(what.find("a model needs 1 to 4096 channels, not 5000"), std::string::npos) << what;
 }
 
+// ALTA's rational functions: a box, term counts, rows of exponents and a
+// coefficient, channel after channel. p = 1 + 2 t, q = 1 + t^2 of t = 2 ((u
+// - 1) / (3 - 1) - 0.5) = u - 2 on [1, 3]; channel 2 is twice channel 1.
+std::string rational_file(const std::string& cmd, const std::string& body) {
+  return "#ALTA FUNC HEADER\n#CMD " + cmd +
+         "\n#DIM 1 2\n#PARAM_IN UNKNOWN_INPUT\n#ALTA HEADER END\n\n#FUNC rational_function\n" +
+         body;
+}
+const char* const kRationalBody =
+    "#MIN 1\n#MAX 3\n#NP 2\n#NQ 3\n0 1\n1 2\n0 1\n1 0\n2 1\n0 2\n1 4\n0 1\n1 0\n2 1\n";
+
+TEST(AltaFunctionFile, ReadsARationalFunction) {
+  for (const char* basis : {"", "--func rational_function_legendre",
+                            "--func /usr/lib/alta/plugins/librational_function_chebychev.so"}) {
+    const auto m = read_text(rational_file(basis, kRationalBody), "r.brdf");
+    ASSERT_NE(m.rational(), nullptr) << basis;
+    const auto& f = m.rational()->function;
+    EXPECT_EQ(f.numerator_terms(), 2);
+    EXPECT_EQ(f.denominator_terms(), 3);
+    const double u = 2.5, t = u - 2;
+    double out[2];
+    f.evaluate(&u, out);
+    // t^2 is T_2 = 2 t^2 - 1 for Chebyshev, P_2 = (3 t^2 - 1) / 2 for Legendre.
+    const double t2 = std::string(basis).find("chebychev") != std::string::npos ? 2 * t * t - 1
+                      : std::string(basis).find("legendre") != std::string::npos
+                          ? (3 * t * t - 1) / 2
+                          : t * t;
+    EXPECT_DOUBLE_EQ(out[0], (1 + 2 * t) / (1 + t2)) << basis;
+    EXPECT_DOUBLE_EQ(out[1], (2 + 4 * t) / (1 + t2)) << basis;
+  }
+}
+
+TEST(AltaFunctionFile, RefusesRationalFunctionsItCannotRead) {
+  const auto refusal = [](const std::string& cmd, const std::string& body) {
+    return error_of(rational_file(cmd, body), "r.brdf");
+  };
+  EXPECT_NE(refusal("--func rational_function_cosine", kRationalBody)
+                .find("ALTA's 'rational_function_cosine', a rational function of a basis alta "
+                      "does not have"),
+            std::string::npos);
+  EXPECT_NE(refusal("", "#MIN 1\n#NP 2\n#NQ 3\n").find("needs #MIN and #MAX of 1 numbers each"),
+            std::string::npos);
+  EXPECT_NE(refusal("", "#MIN 1\n#MAX 3\n#NP 2\n#NQ 3\n0 1\n1 2\n")
+                .find("has 2 rows; 2 channels of 2 + 3 terms make 10"),
+            std::string::npos);
+  std::string swapped = kRationalBody;  // the numerator's terms in another order
+  swapped.replace(swapped.find("0 1\n1 2\n"), 8, "1 2\n0 1\n");
+  EXPECT_NE(refusal("", swapped)
+                .find("line 12: term 1 of the numerator has other exponents than "
+                      "ALTA's order gives it (0)"),
+            std::string::npos)
+      << refusal("", swapped);
+  EXPECT_NE(refusal("", std::string(kRationalBody) + "\n#NP 4\n").find("differs from an earlier"),
+            std::string::npos);
+  EXPECT_NE(refusal("", "#MIN 1\n#MAX 3\n#NP 1\n#NQ 1\n0 nan\n0 1\n0 1\n0 1\n")
+                .find("holds a value that is not a number"),
+            std::string::npos);
+  EXPECT_NE(refusal("", "#MIN 3\n#MAX 3\n#NP 1\n#NQ 1\n0 1\n0 1\n0 1\n0 1\n"), "no error");
+  EXPECT_NE(error_of(rational_file("", kRationalBody) + "#FUNC nonlinear_function_diffuse\nkd 1\n",
+                     "r.brdf")
+                .find("a rational_function block is the whole of a model"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace alta::model

@@ -3,8 +3,12 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <span>
 
 #include "alta/error.h"
+#include "alta/param/parametrization.h"
+#include "alta/rational/basis.h"
 #include "alta/stream/header.h"
 #include "io/input_file.h"
 #include "util/text.h"
@@ -37,26 +41,163 @@ struct Block {
   std::string function;
   std::size_t line = 0;
   std::vector<std::pair<std::string, double>> values;  // in file order
+  // A rational_function block: its box, term counts (#NP and #NQ, which
+  // ALTA's Chebyshev and Legendre plugins repeat before every channel's
+  // rows) and rows of exponents and a coefficient, with their lines.
+  std::vector<double> min, max;
+  std::vector<std::pair<char, int>> counts;  // ('P' or 'Q', n) in file order
+  std::vector<std::pair<std::size_t, std::vector<double>>> rows;
 };
+
+constexpr const char* kRational = "rational_function";
+
+// The numbers of a line, or nullopt at the first that is none.
+std::optional<std::vector<double>> numbers(std::string_view t) {
+  std::vector<double> v;
+  while (!(t = util::trim(t)).empty()) {
+    const auto sp = t.find_first_of(" \t");
+    const std::string_view tok = t.substr(0, sp);
+    double x = 0;
+    const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), x);
+    if (ec != std::errc() || ptr != tok.data() + tok.size() || !std::isfinite(x))
+      return std::nullopt;
+    v.push_back(x);
+    t = sp == std::string_view::npos ? std::string_view() : t.substr(sp);
+  }
+  return v;
+}
+
+// The basis of ALTA's rational plugin that #CMD's --func names (a plugin
+// name or a library path): rational_function (ALTA's core, monomials),
+// rational_function_legendre, rational_function_chebychev.
+rational::Basis rational_basis(const std::string& cmd, const std::string& file) {
+  std::string plugin = "rational_function";
+  const auto at = cmd.find("--func");
+  if (at != std::string::npos) {
+    std::string_view rest = util::trim(std::string_view(cmd).substr(at + 6));
+    plugin = std::string(rest.substr(0, rest.find_first_of(" \t")));
+    if (const auto slash = plugin.find_last_of('/'); slash != std::string::npos)
+      plugin = plugin.substr(slash + 1);
+    if (plugin.rfind("lib", 0) == 0) plugin = plugin.substr(3);
+    if (const auto dot = plugin.find('.'); dot != std::string::npos) plugin.resize(dot);
+  }
+  if (plugin == "rational_function") return rational::Basis::kMonomial;
+  if (plugin == "rational_function_legendre") return rational::Basis::kLegendre;
+  if (plugin == "rational_function_chebychev") return rational::Basis::kChebyshev;
+  throw DataError(file + ": its #CMD names ALTA's " + in_quotes(plugin) +
+                  ", a rational function of a basis alta does not have; alta reads "
+                  "rational_function (monomials), rational_function_legendre and "
+                  "rational_function_chebychev");
+}
+
+// ALTA's rational function block as a rational model: for every channel,
+// #NP rows of the numerator then #NQ rows of the denominator, each the
+// exponents of one term (in ALTA's order, which is alta's) and its
+// coefficient, of t = 2 ((u - min) / (max - min) - 0.5), the coordinates
+// mapped from the block's box to [-1, 1] as alta's rational functions are.
+Model read_rational_block(const Block& b, int dim_in, int channels,
+                          param::Parametrization parametrization, rational::Basis basis,
+                          const std::string& file) {
+  const auto where = [&](std::size_t line) { return file + " line " + std::to_string(line); };
+  if (b.min.size() != static_cast<std::size_t>(dim_in) ||
+      b.max.size() != static_cast<std::size_t>(dim_in))
+    throw DataError(where(b.line) + ": rational_function needs #MIN and #MAX of " +
+                    std::to_string(dim_in) + " numbers each (#DIM), not " +
+                    std::to_string(b.min.size()) + " and " + std::to_string(b.max.size()));
+  int np = -1, nq = -1;
+  for (const auto& [which, n] : b.counts) {
+    int& slot = which == 'P' ? np : nq;
+    if (n < 1 || (slot >= 0 && slot != n))
+      throw DataError(where(b.line) + ": rational_function's #N" + std::string(1, which) + " " +
+                      std::to_string(n) +
+                      (n < 1 ? " is not a count of terms" : " differs from an earlier one"));
+    slot = n;
+  }
+  if (np < 0 || nq < 0)
+    throw DataError(where(b.line) + ": rational_function needs #NP and #NQ, its term counts");
+  const std::size_t want = static_cast<std::size_t>(np + nq) * static_cast<std::size_t>(channels);
+  if (b.rows.size() != want)
+    throw DataError(where(b.line) + ": rational_function has " + std::to_string(b.rows.size()) +
+                    " rows; " + std::to_string(channels) + " channels of " + std::to_string(np) +
+                    " + " + std::to_string(nq) + " terms make " + std::to_string(want));
+  rational::RationalFunction f(basis, dim_in, channels, np, nq, b.min, b.max);
+  const rational::BasisFunctions terms(basis, dim_in, std::max(np, nq));
+  std::size_t r = 0;
+  for (int c = 0; c < channels; ++c)
+    for (int part = 0; part < 2; ++part) {
+      const std::span<double> to = part == 0 ? f.numerator(c) : f.denominator(c);
+      for (std::size_t j = 0; j < to.size(); ++j, ++r) {
+        const auto& [line, row] = b.rows[r];
+        if (row.size() != static_cast<std::size_t>(dim_in) + 1)
+          throw DataError(where(line) + ": a row of rational_function holds " +
+                          std::to_string(dim_in) + " exponents and a coefficient, not " +
+                          std::to_string(row.size()) + " numbers");
+        const auto e = terms.exponents(static_cast<int>(j));
+        for (int k = 0; k < dim_in; ++k)
+          if (row[static_cast<std::size_t>(k)] != e[static_cast<std::size_t>(k)]) {
+            std::string want_e;
+            for (int x : e) want_e += (want_e.empty() ? "" : " ") + std::to_string(x);
+            throw DataError(where(line) + ": term " + std::to_string(j + 1) + " of " +
+                            (part == 0 ? "the numerator" : "the denominator") +
+                            " has other exponents than ALTA's order gives it (" + want_e + ")");
+          }
+        to[j] = row.back();
+      }
+    }
+  auto m = Model::from_rational(parametrization, std::move(f));
+  m.origin().history.push_back("ALTA function file " + file);
+  return m;
+}
 
 }  // namespace
 
 Model read_alta_function(io::InputFile& in) {
   std::vector<Block> blocks;
-  int channels = 0;
+  int dim_in = 0, channels = 0;
+  std::string cmd, param_in;
   std::string_view line;
+  const auto bad_line = [&](const std::string& what) {
+    return DataError(in.name() + " line " + std::to_string(in.line_number()) + ": " + what);
+  };
   while (in.next_line(line)) {
     std::string_view t = util::trim(line);
     if (t.empty()) continue;
     if (t.substr(0, 5) == "#FUNC") {
-      blocks.push_back({std::string(util::trim(t.substr(5))), in.line_number(), {}});
+      Block b;
+      b.function = std::string(util::trim(t.substr(5)));
+      b.line = in.line_number();
+      blocks.push_back(std::move(b));
       continue;
     }
     if (t.substr(0, 4) == "#DIM") {
       std::string_view r = util::trim(t.substr(4));
       const auto sp = r.find_first_of(" \t");
+      std::from_chars(r.data(), r.data() + (sp == std::string_view::npos ? r.size() : sp), dim_in);
       std::string_view out = sp == std::string_view::npos ? r : util::trim(r.substr(sp));
       std::from_chars(out.data(), out.data() + out.size(), channels);
+      continue;
+    }
+    if (t.substr(0, 4) == "#CMD") cmd = std::string(t.substr(4));
+    if (t.substr(0, 9) == "#PARAM_IN") param_in = std::string(util::trim(t.substr(9)));
+    const bool rational = !blocks.empty() && blocks.back().function == kRational;
+    if (rational && t.front() == '#') {
+      Block& b = blocks.back();
+      const std::string_view key = t.substr(0, t.find_first_of(" \t"));
+      const auto v = numbers(t.substr(key.size()));
+      if (key == "#MIN" || key == "#MAX") {
+        if (!v) throw bad_line(std::string(key) + " holds a value that is not a finite number");
+        (key == "#MIN" ? b.min : b.max) = *v;
+      } else if (key == "#NP" || key == "#NQ") {
+        if (!v || v->size() != 1 || (*v)[0] != std::floor((*v)[0]) || (*v)[0] > 1e6)
+          throw bad_line(std::string(key) + " needs one count of terms");
+        b.counts.emplace_back(key[2], static_cast<int>((*v)[0]));
+      }
+      continue;
+    }
+    if (rational) {
+      auto v = numbers(t);
+      if (!v) throw bad_line("a row of rational_function holds a value that is not a number");
+      blocks.back().rows.emplace_back(in.line_number(), std::move(*v));
       continue;
     }
     if (t.front() == '#') continue;  // other header lines
@@ -86,6 +227,21 @@ Model read_alta_function(io::InputFile& in) {
     throw DataError(in.name() + ": a model needs 1 to " + std::to_string(stream::kMaxDimOut) +
                     " channels, not " + std::to_string(channels));
   if (blocks.empty()) throw DataError(in.name() + " has no #FUNC block");
+  for (const Block& b : blocks) {
+    if (b.function != kRational) continue;
+    if (blocks.size() > 1)
+      throw DataError(in.name() + " line " + std::to_string(b.line) +
+                      ": a rational_function block is the whole of a model, and this file has " +
+                      std::to_string(blocks.size()) + " blocks");
+    if (dim_in < 1 || dim_in > stream::kMaxDimIn)
+      throw DataError(in.name() + " has no #DIM line giving its number of coordinates");
+    const auto p = param_in.empty() ? param::Parametrization::kUnknownInput
+                                    : param::parse_parametrization(param_in);
+    if (!p)
+      throw DataError(in.name() + ": its #PARAM_IN " + in_quotes(param_in) +
+                      " is no parametrization alta knows");
+    return read_rational_block(b, dim_in, channels, *p, rational_basis(cmd, in.name()), in.name());
+  }
 
   std::vector<Term> terms;
   std::vector<ComponentInstance> pending_factors;
