@@ -58,6 +58,7 @@ wrong() {
 wrong param alta/stream/header.h stream
 wrong param stream/sniff.h stream
 wrong rational alta/fit/rational_data.h fit
+wrong image alta/stream/header.h stream
 wrong model alta/fit/rational_data.h fit
 wrong io alta/filter/grid.h filter
 wrong cli alta/filter/clip.h filter
