@@ -71,24 +71,40 @@ TEST(Picture, ExposureInStops) {
   EXPECT_EQ(render_picture(rgb(1, 1, {2, 2, 2}), o).raster.at(0, 0), grey(188));
 }
 
-TEST(Picture, LogPreviewSpansDecadesBelowTheLargestValue) {
-  // 1e-4 .. 1 over 3 decades: the bottom is 1e-3, so 1e-4 and 0 are black,
-  // 0.01 is a third of the way (light 1/3), 0.1 two thirds.
+TEST(Picture, LogPreviewPlacesLuminanceKeepingTheColour) {
+  // Luminances 1e-4 .. 1 over 3 decades: the bottom is 1e-3, so 1e-4 and
+  // 0 are black, a grey of 0.01 a third of the way (light 1/3).
   auto o = plain(PictureMode::kPreview);
   o.log = true;
-  const auto im = rgb(2, 2, {1e-4, 0, 0.01, 0.1, 1, 1e-3, 0, 0, 0, 0, 0, 0});
+  const double r = 0.1, g = 0.05, b = 0.2;  // Y = 0.07146
+  const auto im = rgb(3, 2,
+                      {1e-4, 1e-4, 1e-4, 0.01, 0.01, 0.01, 0, 0, 0,  // top row
+                       1, 1, 1, r, g, b, 0.1, 0.1, 0.1});
   const Picture p = render_picture(im, o);
   EXPECT_EQ(p.scale.hi, 1);
   EXPECT_DOUBLE_EQ(p.scale.lo, 1e-3);
-  EXPECT_EQ(p.raster.at(0, 0), (Rgba8{0, 0, to_8bit(srgb_encode(1.0 / 3)), 255}));
+  EXPECT_EQ(p.raster.at(0, 0), grey(0));
+  EXPECT_EQ(p.raster.at(1, 0), grey(to_8bit(srgb_encode(1.0 / 3))));
   EXPECT_EQ(to_8bit(srgb_encode(1.0 / 3)), 156);  // 0.6122
-  EXPECT_EQ(p.raster.at(1, 0), (Rgba8{to_8bit(srgb_encode(2.0 / 3)), 255, 0, 255}));
-  EXPECT_EQ(p.below, 8u);  // 1e-4 and the seven zeros (1e-3 is the bottom itself)
-  EXPECT_EQ(p.not_positive, 7u);
+  EXPECT_EQ(p.raster.at(2, 0), grey(0));
+  EXPECT_EQ(p.raster.at(0, 1), grey(255));
+  EXPECT_EQ(p.raster.at(2, 1), grey(to_8bit(srgb_encode(2.0 / 3))));
+  // The colour: each channel times t / Y, t = 1 + log10(Y) / 3.
+  const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b, t = 1 + std::log10(y) / 3;
+  const auto c = [&](double v) { return to_8bit(srgb_encode(v * t / y)); };
+  EXPECT_EQ(p.raster.at(1, 1), (Rgba8{c(r), c(g), c(b), 255}));
+  EXPECT_EQ(p.below, 2u);  // 1e-4 and 0
+  EXPECT_EQ(p.not_positive, 1u);
   o.decades = 4;
   EXPECT_DOUBLE_EQ(render_picture(im, o).scale.lo, 1e-4);
-  // The least positive value when it is above the decades' bottom.
-  EXPECT_EQ(render_picture(rgb(1, 2, {0.5, 0.5, 0.5, 0.25, 1, 2}), o).scale.lo, 0.25);
+  // The least positive luminance when it is above the decades' bottom.
+  EXPECT_EQ(render_picture(rgb(1, 2, {0.5, 0.5, 0.5, 0.25, 0.25, 0.25}), o).scale.lo, 0.25);
+  // Exposure brightens: the scale stays the data's.
+  o.decades.reset();
+  o.exposure = std::log2(10);
+  const Picture q = render_picture(im, o);
+  EXPECT_EQ(q.scale.hi, 1);
+  EXPECT_EQ(q.raster.at(1, 0), grey(to_8bit(srgb_encode(2.0 / 3))));
 }
 
 TEST(Picture, ColorMapOverTheDataRange) {

@@ -268,7 +268,11 @@ TEST(Ticks, LogarithmicDecades) {
   // Too many decades for the room: every second, then every fifth.
   EXPECT_EQ(labels(choose_ticks({1e-10, 1e10, true}, 8, 0.02)),
             (L{"1e-10", "1e-5", "1", "1e5", "1e10"}));
-  // Less than a decade and a half: 2 and 5 times the powers too.
+  // Fewer than three powers of ten inside: 2 and 5 times them too.
+  EXPECT_EQ(labels(choose_ticks({0.0139, 0.744, true}, 8, 0.074)),
+            (L{"0.0139", "0.02", "0.05", "0.1", "0.2", "0.5", "0.744"}));
+  // ... where they fit.
+  EXPECT_EQ(labels(choose_ticks({0.0139, 0.744, true}, 4, 0.074)), (L{"0.0139", "0.1", "0.744"}));
   EXPECT_EQ(labels(choose_ticks({0.15, 3, true}, 8, 0.05)),
             (L{"0.15", "0.2", "0.5", "1", "2", "3"}));
   const Scale scale{0.00186069024, 1.86069024, true};

@@ -34,9 +34,13 @@ struct Extent {
   std::size_t count = 0;
 };
 
-Extent extent(const ValueImage& image) {
+// Of every channel's values, or of a preview's luminances (log).
+Extent extent(const ValueImage& image, bool luminances) {
   Extent e;
-  for (double v : image.values) {
+  const std::size_t step = luminances ? 3 : 1;
+  for (std::size_t k = 0; k < image.values.size(); k += step) {
+    const double* p = &image.values[k];
+    const double v = luminances ? luminance(p[0], p[1], p[2]) : p[0];
     if (std::isnan(v)) continue;
     ++e.count;
     e.min = std::min(e.min, v);
@@ -148,7 +152,7 @@ Picture render_picture(const ValueImage& image, const PictureOptions& o) {
     throw std::invalid_argument("render_picture: the values do not make a W x H x 1 or 3 image");
   if ((o.mode == PictureMode::kPreview) != (C == 3))
     throw std::invalid_argument("render_picture: a preview has 3 channels, a colour map 1");
-  const Extent e = extent(image);
+  const Extent e = extent(image, o.mode == PictureMode::kPreview && o.log);
   if (e.count == 0) throw DataError("no pixel of the image has a sample");
 
   Picture pic;
@@ -213,6 +217,15 @@ Picture render_picture(const ValueImage& image, const PictureOptions& o) {
       Rgba8 c = empty;
       if (std::isnan(v[0])) {
         ++pic.empty;
+      } else if (C == 3 && s.log) {
+        // The luminance on the scale, the colour kept: each channel times
+        // t / Y, so that the pixel's luminance becomes t.
+        const double y = luminance(v[0], v[1], v[2]) * gain;
+        count(y);
+        const double f = y > 0 ? s.position(y) / y : 0;
+        std::uint8_t code[3];
+        for (int k = 0; k < 3; ++k) code[k] = to_8bit(srgb_encode(v[k] * gain * f));
+        c = {code[0], code[1], code[2], 255};
       } else if (C == 3) {
         std::uint8_t code[3];
         for (int k = 0; k < 3; ++k) {

@@ -62,7 +62,7 @@ std::vector<Round> log_values(double lo, double hi, int most) {
     const double v = power_of_ten(k);
     if (v > lo && v < hi) decades.push_back(k);
   }
-  if (std::log10(hi / lo) < 1.5) {
+  if (decades.size() < 3) {
     for (int k = first; k <= last; ++k)
       for (int m : {1, 2, 5}) {
         const double v = decimal(m, k);

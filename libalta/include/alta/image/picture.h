@@ -19,7 +19,11 @@
 // peaks: its top is max, or the largest value; its bottom is min, or the
 // larger of the least positive value and the top / 10^decades (3 decades
 // unless said). A value at or below 0 is at the bottom. Values beyond
-// either end are clamped to it.
+// either end are clamped to it. A logarithmic preview places each pixel's
+// luminance Y = 0.2126 R + 0.7152 G + 0.0722 B (times 2^exposure; its
+// values are those of the scale's default ends) at t on the scale and
+// multiplies its three channels by t / Y: the pixel keeps its colour, its
+// luminance becomes t, and a channel beyond 1 is clamped.
 //
 // Each pixel of the data is scale x scale pixels of the picture (nearest,
 // so that a 90 x 90 slice is as sharp at 360 x 360); pixels without a
@@ -85,8 +89,9 @@ struct Picture {
   bool color_bar = false;
   int data_x = 0, data_y = 0;  // the top-left pixel of the data's top row in the raster
   std::size_t empty = 0;       // data pixels without a sample
-  // Values (channel values of a preview) below the scale's bottom, among
-  // them those at or below 0 on a log scale, and above its top: clamped.
+  // Values (channel values of a preview, luminances of a log preview)
+  // below the scale's bottom, among them those at or below 0 on a log
+  // scale, and above its top: clamped.
   std::size_t below = 0, not_positive = 0, above = 0;
 };
 

@@ -6,8 +6,8 @@
 // of a step of 1, 2 or 5 times a power of ten, the smallest such step that
 // leaves at most max_ticks ticks in all; on a logarithmic scale the powers
 // of ten, every second, fifth or tenth... of them where they are too many,
-// and 2 and 5 times them where the scale spans less than a decade and a
-// half. A round value closer to an end (or to the previous tick) than
+// and 2 and 5 times them too where fewer than three powers of ten are
+// inside and there is room for them. A round value closer to an end (or to the previous tick) than
 // min_gap, a fraction of the scale's length, is left out, so that labels
 // never overlap. Labels use only the characters of font.h: "0.25", "-3",
 // "1e-5", "2.5e4" (fixed notation from 0.001 up to 10000, exponents
