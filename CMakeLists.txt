@@ -31,6 +31,8 @@ find_package(NLopt REQUIRED CONFIG)
 find_package(CGAL REQUIRED CONFIG)
 find_package(flann REQUIRED CONFIG)
 find_package(OpenEXR REQUIRED CONFIG)
+# libpng-dev ships no CMake config: CMake's own FindPNG finds it (PNG::PNG).
+find_package(PNG REQUIRED)
 # Debian's coinor-libipopt-dev ships a pkg-config file, no CMake config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)

@@ -88,7 +88,7 @@ alta_module(param USES core LINKS Eigen3::Eigen)
 alta_module(stream USES param WIRE LINKS CapnProto::capnp CapnProto::capnp-json CapnProto::kj)
 target_sources(alta_stream PRIVATE ${ALTA_SCHEMA_OUT}/format/alta.capnp.c++)
 alta_module(image)
-alta_module(io USES image stream param LINKS OpenEXR::OpenEXR)
+alta_module(io USES image stream param LINKS OpenEXR::OpenEXR PNG::PNG)
 alta_module(rational USES LINKS Eigen3::Eigen)
 alta_module(model USES io image stream param rational WIRE
             LINKS Eigen3::Eigen Ceres::ceres CapnProto::capnp CapnProto::capnp-json CapnProto::kj)
@@ -157,5 +157,5 @@ target_include_directories(alta
 target_link_libraries(alta
   PUBLIC Eigen3::Eigen CLI11::CLI11 Ceres::ceres
   PRIVATE CapnProto::capnp CapnProto::capnp-json CapnProto::kj NLopt::nlopt PkgConfig::IPOPT
-          PkgConfig::CLP CGAL::CGAL OpenEXR::OpenEXR)
+          PkgConfig::CLP CGAL::CGAL OpenEXR::OpenEXR PNG::PNG)
 set_target_properties(alta PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,9 +4,10 @@ include(GoogleTest)
 # Unit tests: one executable per module (tests/unit/<module>_*.cpp).
 file(GLOB ALTA_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(alta_unit_tests ${ALTA_UNIT_SOURCES})
-# The EXR tests make and read images with OpenEXR's own API, apart from alta's.
+# The EXR tests make and read images with OpenEXR's own API, apart from
+# alta's; the PNG tests read pictures with libpng's.
 target_link_libraries(alta_unit_tests PRIVATE alta GTest::gtest_main CapnProto::capnp
-                      OpenEXR::OpenEXR)
+                      OpenEXR::OpenEXR PNG::PNG)
 # Stream tests craft frames by hand, so they see the generated schema.
 target_include_directories(alta_unit_tests PRIVATE ${ALTA_SCHEMA_OUT})
 target_compile_options(alta_unit_tests PRIVATE ${ALTA_WARNINGS})
@@ -37,6 +38,13 @@ add_executable(exr-pixels tools/exr_pixels.cpp)
 target_link_libraries(exr-pixels PRIVATE OpenEXR::OpenEXR)
 target_compile_options(exr-pixels PRIVATE ${ALTA_WARNINGS})
 set_target_properties(exr-pixels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# The same for PNG pictures, through libpng's reading interface
+# (tests/tools/png_pixels.cpp).
+add_executable(png-pixels tools/png_pixels.cpp)
+target_link_libraries(png-pixels PRIVATE PNG::PNG)
+target_compile_options(png-pixels PRIVATE ${ALTA_WARNINGS})
+set_target_properties(png-pixels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 # CLI tests and pipeline cases run the installed-layout binaries.
 set(ALTA_BIN_DIR ${CMAKE_BINARY_DIR}/bin)
