@@ -200,7 +200,7 @@ TEST(Picture, ColorBarBesideTheData) {
     if (p.raster.at(x, p.data_y) == map_color(ColorMap::kViridis, 1)) bar = x;
   ASSERT_GE(bar, 0);
   EXPECT_EQ(p.raster.at(bar, p.data_y + 359), map_color(ColorMap::kViridis, 0));
-  EXPECT_EQ(p.raster.at(bar, p.data_y + 180), map_color(ColorMap::kViridis, 0.5 - 0.5 / 360));
+  EXPECT_EQ(p.raster.at(bar, p.data_y + 180), map_color(ColorMap::kViridis, 1 - 180 / 359.0));
   // Labels in black ink on the grey, right of the bar.
   int ink = 0;
   for (int y = 0; y < p.raster.height(); ++y)

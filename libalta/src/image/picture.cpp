@@ -245,7 +245,9 @@ Picture render_picture(const ValueImage& image, const PictureOptions& o) {
     const Rgba8 ink = text_color(o.background);
     const int top = margin;
     for (int r = 0; r < area; ++r) {
-      const double t = 1 - (r + 0.5) / area;
+      // The top row is the scale's top and the bottom row its bottom, so
+      // that the bar's ends are the colours of the range's ends.
+      const double t = 1 - static_cast<double>(r) / (area - 1);
       Rgba8 c;
       if (o.mode == PictureMode::kPreview) {
         const std::uint8_t g = to_8bit(srgb_encode(t));
@@ -262,10 +264,12 @@ Picture render_picture(const ValueImage& image, const PictureOptions& o) {
     pic.raster.fill_rect(bar_x + bar_w, top, u, area, ink);
     const int label_h = kGlyphHeight * u;
     for (const Tick& t : ticks) {
-      const int y = top + static_cast<int>(std::lround((1 - t.position) * area));
-      const int line = std::clamp(y - u / 2, top - u, top + area);
+      // The row holding the tick's value, and a line u high centred on it.
+      const int y = top + static_cast<int>(std::lround((1 - t.position) * (area - 1)));
+      const int line = std::clamp(y - (u - 1) / 2, top - u, top + area);
       pic.raster.fill_rect(bar_x + bar_w + u, line, 3 * u, u, ink);
-      const int label_y = std::clamp(y - label_h / 2, u, ch - label_h - u);
+      const int label_y =
+          std::clamp(line - 3 * u, u, ch - label_h - u);  // its middle row on the line
       draw_text(pic.raster, label_x, label_y, t.label, ink, u);
     }
   }
