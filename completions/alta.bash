@@ -37,6 +37,10 @@ _alta() {
     alta-write-merl) opts="$common" ;;
     alta-read-exr) opts="$common --param --min --max --keep-invalid" ;;
     alta-write-exr) opts="$common --float --compression --fill --param --drop-bounds" ;;
+    alta-write-png)
+      opts="$common --colormap --channel --log --decades --exposure --min --max --scale"
+      opts+=" --colorbar --no-colorbar --background --transparent --param"
+      ;;
     alta-read-text) opts="$common" ;;
     alta-write-text) opts="$common --binary" ;;
     alta-reparam) opts="$common --to --list" ;;
@@ -70,6 +74,13 @@ _alta() {
       local names
       names=$(alta-reparam --list 2>/dev/null | awk '$2 == 2 { print $1 }')
       mapfile -t COMPREPLY < <(compgen -W "$names" -- "${cur^^}")
+      return 0
+      ;;
+    --colormap)
+      mapfile -t COMPREPLY < <(compgen -W "viridis magma diverging" -- "${cur,,}")
+      return 0
+      ;;
+    --channel | --decades | --exposure | --scale | --background)
       return 0
       ;;
     --compression)
@@ -151,7 +162,7 @@ _alta() {
   _alta_files
 }
 
-complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-read-text \
+complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text \
   alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
   alta-diff alta-dump \
   alta-export-cpp alta-export-glsl alta-export-matlab

@@ -34,7 +34,7 @@ fi
 export PATH="$BIN:$T/pybin:$PATH" DATA T
 
 # Every tool (a check below fails when tools/ holds one this list lacks).
-TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-read-text alta-write-text
+TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-write-text
 alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump
 alta-export-glsl alta-export-cpp alta-export-matlab"
 TOOLS=$(echo $TOOLS)
@@ -390,6 +390,7 @@ ok_cmd() {
     alta-read-merl) echo 'alta-read-merl "$T/in/merl-zero.binary"' ;;
     alta-read-exr) echo 'alta-read-exr "$T/in/rgba.exr"' ;;
     alta-write-exr) echo 'alta-write-exr "$T/in/slice.bin"' ;;
+    alta-write-png) echo 'alta-write-png "$T/in/slice.bin"' ;;
     alta-read-text) echo 'alta-read-text "$TXT"' ;;
     alta-export-*) model_cmd "$1" '"$LAMBERT"' ;;
     *) [[ " $STREAM_TOOLS " == *" $1 "* ]] && stream_cmd "$1" '"$SMALL"' ;;
@@ -633,6 +634,108 @@ if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
   pass "a lossy compression is told"
 else
   fail "a lossy compression is told" "exit status $rc, stderr:"
+  show_err
+fi
+
+# --- PNG pictures ---------------------------------------------------------
+
+P="$T/junk/x.png"
+export P
+expect_ok "a slice's picture" 'alta-write-png "$T/in/slice.bin" > "$P"'
+run 'grep -v "^0.75 0.25" "$T/in/grid.alta" | alta-read-text | alta-write-png -v > "$P"'
+if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -qF "1 pixels without a sample" "$T/err"; then
+  pass "a pixel without a sample is drawn, and counted by -v"
+else
+  fail "a pixel without a sample is drawn, and counted by -v" "exit status $rc, stderr:"
+  show_err
+fi
+expect_error "PNG writer given 3-D data" 65 alta-write-png "has 3 (ISOTROPIC_TV_TL_DPHI)" \
+  'alta-write-png "$SMALL" > "$P"'
+expect_error "PNG writer given 1-D data" 65 alta-write-png "this one has 1" \
+  'alta-write-png --param STARK_2D "$T/in/ones.bin" > "$P"'
+expect_error "PNG writer given UNKNOWN_INPUT data" 65 alta-write-png "UNKNOWN_INPUT" \
+  'printf "#DIM 2 1\n0.25 0.25 1\n" | alta-read-text | alta-write-png > "$P"' "--param"
+expect_ok "PNG writer given UNKNOWN_INPUT data and --param" \
+  'printf "#DIM 2 1\n0.25 0.25 1\n" | alta-read-text | alta-write-png --param STARK_2D > "$P"'
+expect_error "PNG writer's --param disagrees with the data" 65 alta-write-png \
+  "the data is in STARK_2D, not NEUMANN_2D (--param)" \
+  'alta-write-png --param NEUMANN_2D "$T/in/slice.bin" > "$P"'
+expect_error "--param of 3 coordinates (PNG writer)" 64 alta-write-png \
+  "RUSIN_TH_TD_PD (--param) has 3" 'alta-write-png --param RUSIN_TH_TD_PD "$T/in/slice.bin" > "$P"'
+expect_error "unknown --param (PNG writer)" 64 alta-write-png "alta-reparam --list" \
+  'alta-write-png --param NOPE "$T/in/slice.bin" > "$P"'
+expect_error "PNG writer given a sample off the grid" 65 alta-write-png \
+  "cannot write a PNG image: sample 2 (at 0.7, 0.25) is not on the grid" \
+  'sed "s/^0.75 0.25/0.7 0.25/" "$T/in/grid.alta" | alta-read-text | alta-write-png > "$P"'
+expect_error "PNG writer given two samples on one pixel" 65 alta-write-png "the same pixel" \
+  '{ cat "$T/in/grid.alta"; echo "0.25 0.25 9"; } | alta-read-text | alta-write-png > "$P"'
+expect_error "PNG writer given two datasets" 65 alta-write-png "more than one dataset" \
+  'cat "$T/in/slice.bin" "$T/in/slice.bin" | alta-write-png > "$P"'
+expect_error "PNG writer given a truncated stream" 65 alta-write-png "truncated" \
+  'alta-write-png "$T/in/slice-cut.bin" > "$P"'
+expect_error "PNG writer given a stream cut after its dataset" 65 alta-write-png "truncated" \
+  'head -c -8 "$T/in/slice.bin" | alta-write-png > "$P"'
+if [ -s "$P" ]; then
+  fail "a stream cut after its dataset leaves no picture" "$(wc -c <"$P") bytes written"
+else
+  pass "a stream cut after its dataset leaves no picture"
+fi
+expect_error "PNG writer given an empty stream" 65 alta-write-png "empty" \
+  'alta-write-png < "$T/in/empty" > "$P"'
+expect_error "PNG writer given spectral data and no channel" 65 alta-write-png \
+  "a colour map shows one: choose it with --channel" \
+  'alta-read-exr --keep-invalid "$T/in/spectral.exr" | alta-write-png > "$P"'
+expect_error "a channel the data lacks" 65 alta-write-png \
+  "the data has no channel 4 (--channel): its values are R, G, B, numbered from 1" \
+  'alta-write-png --channel 4 "$T/in/slice.bin" > "$P"'
+expect_error "a wavelength the data lacks" 65 alta-write-png "no channel 999nm" \
+  'alta-read-exr --keep-invalid "$T/in/spectral.exr" | alta-write-png --channel 999nm > "$P"'
+expect_error "a log scale of values none of which is positive" 65 alta-write-png \
+  "no value is positive (the largest is -1)" \
+  'printf "#DIM 2 1\n#PARAM_IN STARK_2D\n0.25 0.25 -1\n0.75 0.25 -2\n" | alta-read-text \
+     | alta-write-png --log > "$P"'
+expect_error "--min above every value" 65 alta-write-png \
+  "the range of values to show is empty: from 5 (--min) to 4 (--max); the largest value is 4" \
+  'alta-read-text "$T/in/grid.alta" | alta-write-png --min 5 > "$P"'
+expect_error "unknown --colormap" 64 alta-write-png "unknown colour map 'jet' for --colormap" \
+  'alta-write-png --colormap jet "$T/in/slice.bin" > "$P"'
+expect_error "unknown --channel" 64 alta-write-png "unknown channel 'red' (--channel)" \
+  'alta-write-png --channel red "$T/in/slice.bin" > "$P"'
+expect_error "--exposure for a colour map" 64 alta-write-png \
+  "--exposure applies to previews of RGB values, not to colour maps (--colormap, --channel)" \
+  'alta-write-png --colormap magma --exposure 1 "$T/in/slice.bin" > "$P"'
+expect_error "--exposure for data of one value" 64 alta-write-png "--exposure applies to previews" \
+  'alta-read-text "$T/in/grid.alta" | alta-write-png --exposure -1 > "$P"'
+expect_error "--log for the diverging map" 64 alta-write-png "the diverging map" \
+  'alta-write-png --colormap diverging --log "$T/in/slice.bin" > "$P"'
+expect_error "--decades without --log" 64 alta-write-png "--decades sets the depth" \
+  'alta-write-png --decades 2 "$T/in/slice.bin" > "$P"'
+expect_error "--decades and --min" 64 alta-write-png "both set the bottom of the scale" \
+  'alta-write-png --log --decades 2 --min 0.01 "$T/in/slice.bin" > "$P"'
+expect_error "--min not below --max" 64 alta-write-png "--min must be below --max: 2 is not below 1" \
+  'alta-write-png --min 2 --max 1 "$T/in/slice.bin" > "$P"'
+expect_error "--log --min 0" 64 alta-write-png "starts above 0, not at 0 (--min)" \
+  'alta-write-png --log --min 0 "$T/in/slice.bin" > "$P"'
+expect_error "--min not a number" 64 alta-write-png "invalid number 'x' in --min" \
+  'alta-write-png --min x "$T/in/slice.bin" > "$P"'
+expect_error "--scale 0" 64 alta-write-png "--scale must be a whole number from 1 to 32768, not 0" \
+  'alta-write-png --scale 0 "$T/in/slice.bin" > "$P"'
+expect_error "--scale 2.5" 64 alta-write-png "not 2.5" \
+  'alta-write-png --scale 2.5 "$T/in/slice.bin" > "$P"'
+expect_error "a picture beyond the largest" 65 alta-write-png "more than 32768 pixels a side" \
+  'alta-write-png --scale 10000 "$T/in/slice.bin" > "$P"'
+expect_error "--background of two codes" 64 alta-write-png "--background" \
+  'alta-write-png --background 1,2 "$T/in/slice.bin" > "$P"'
+expect_error "--background beyond 8 bits" 64 alta-write-png "three 8-bit sRGB codes, 0 to 255" \
+  'alta-write-png --background 0,0,256 "$T/in/slice.bin" > "$P"'
+run 'printf "#DIM 2 1\n#PARAM_IN STARK_2D\n0.25 0.25 0\n0.75 0.25 2\n" | alta-read-text \
+       | alta-write-png --log > "$P"'
+if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -qF "alta-write-png: warning: 1 values are not positive" "$T/err"; then
+  pass "values a log scale cannot place are told"
+else
+  fail "values a log scale cannot place are told" "exit status $rc, stderr:"
   show_err
 fi
 
@@ -1081,6 +1184,8 @@ expect_error "MERL file refused on a terminal" 73 alta-write-merl "refusing to w
   '$PTY alta-write-merl "$SMALL"'
 expect_error "OpenEXR image refused on a terminal" 73 alta-write-exr "refusing to write" \
   '$PTY alta-write-exr "$T/in/slice.bin"'
+expect_error "PNG picture refused on a terminal" 73 alta-write-png "refusing to write" \
+  '$PTY alta-write-png "$T/in/slice.bin"'
 expect_error "ALTA binary data refused on a terminal" 73 alta-write-text "refusing to write" \
   '$PTY alta-write-text --binary "$SMALL"'
 expect_ok "text to a terminal is fine (alta-info)" '$PTY alta-info "$SMALL" > /dev/null'
@@ -1161,6 +1266,7 @@ quiet_pipe "closed pipe (alta-read-merl)" 'alta-read-merl "$T/in/merl-zero.binar
 quiet_pipe "closed pipe (alta-write-merl)" 'alta-write-merl "$T/in/gold.bin"'
 quiet_pipe "closed pipe (alta-read-exr)" 'alta-read-exr --keep-invalid "$T/in/rgba.exr"'
 quiet_pipe "closed pipe (alta-write-exr)" 'alta-write-exr "$T/in/slice.bin"'
+quiet_pipe "closed pipe (alta-write-png)" 'alta-write-png --scale 64 "$T/in/slice.bin"'
 for t in alta-fit alta-eval alta-compare alta-dump alta-export-glsl alta-export-cpp alta-export-matlab alta-info; do
   quiet_pipe "closed pipe, plain run ($t)" "$(ok_cmd "$t")"
 done

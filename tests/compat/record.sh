@@ -88,6 +88,12 @@ alta-eval gold.model --grid STARK_2D --resolution 512,512 \
   | alta-write-exr --fill 0 > gold-fit.exr
 alta-read-exr -v gold-fit.exr | alta-info'
 fi
+# The README's pictures: readme/merl's slice and its fit's error.
+run_in "$W" readme/png '
+alta-read-merl gold.binary | alta-slice --param RUSIN_TH_TD_PD --fix phi_d=90deg > gold-slice.stream
+alta-write-png --log --scale 4 gold-slice.stream > gold-slice.png
+alta-eval gold.model gold-slice.stream | alta-diff gold-slice.stream - \
+  | alta-write-png --colormap diverging --scale 4 > gold-error.png'
 run_in "$W" readme/retro '
 alta-read-text $DATA/retro-gray-tape.dat | alta-clip --min -1,-1,-1 --ymax 0.1 | alta-info
 alta-read-text $DATA/retro-gray-tape.dat | alta-write-text --binary > retro.bin.alta
