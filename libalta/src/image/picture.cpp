@@ -179,7 +179,7 @@ Picture render_picture(const ValueImage& image, const PictureOptions& o) {
   int u = 1, margin = 0, area = 0, bar_x = 0, bar_w = 0, label_x = 0;
   std::vector<Tick> ticks;
   if (pic.color_bar) {
-    u = std::clamp((ih + 100) / 200, 1, 4);
+    u = std::clamp((ih + 50) / 150, 1, 4);  // 7-pixel digits up to 249 pixels, 14 up to 399
     margin = 6 * u;
     area = std::max(ih, 10 * kGlyphHeight * u);
     const int label_h = kGlyphHeight * u;

@@ -40,7 +40,7 @@ std::string channel_name(const stream::Header& h, int c) {
   if (h.output_kind == K::kLuminance && h.dim_out == 1) return "Y";
   if (h.output_kind == K::kSpectral && c < static_cast<int>(h.wavelengths.size()))
     return format_double(h.wavelengths[static_cast<std::size_t>(c)]) + "nm";
-  return "value " + std::to_string(c + 1);
+  return h.dim_out == 1 ? std::string("the value") : "value " + std::to_string(c + 1);
 }
 
 // "R, G, B", "550nm, ..., 700nm": what the data offers, for messages.
