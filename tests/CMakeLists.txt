@@ -64,6 +64,9 @@ set_tests_properties(cases PROPERTIES COST 1000)
 set_tests_properties(cli PROPERTIES COST 500)
 # What users get stays what it was when tests/compat/manifest.sha256 was
 # recorded (tests/compat/check.sh).
+# The README's pictures are what its command block makes.
+add_test(NAME readme-images COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/readme-images.sh
+                                    ${ALTA_BIN_DIR} --check)
 add_test(NAME compat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat/check.sh ${ALTA_BIN_DIR})
 set_tests_properties(compat PROPERTIES LABELS compat
   ENVIRONMENT "ALTA_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
