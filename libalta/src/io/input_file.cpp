@@ -64,6 +64,10 @@ bool InputFile::fill() {
 }
 
 bool InputFile::next_line(std::string_view& line) {
+  const auto too_long = [&] {
+    return DataError(name_ + " line " + std::to_string(line_number_ + 1) + " is longer than " +
+                     std::to_string(max_line_) + " bytes; is it a text file with line ends?");
+  };
   std::size_t scanned = begin_;
   for (;;) {
     const char* start = buffer_.data() + begin_;
@@ -71,6 +75,7 @@ bool InputFile::next_line(std::string_view& line) {
     if (nl) {
       const char* e = static_cast<const char*>(nl);
       std::size_t len = static_cast<std::size_t>(e - start);
+      if (max_line_ && len > max_line_) throw too_long();
       begin_ += len + 1;
       if (len && start[len - 1] == '\r') --len;
       line = std::string_view(start, len);
@@ -78,6 +83,7 @@ bool InputFile::next_line(std::string_view& line) {
       return true;
     }
     scanned = end_ - begin_;
+    if (max_line_ && scanned > max_line_) throw too_long();
     if (!fill()) {
       if (begin_ == end_) return false;
       std::size_t len = end_ - begin_;

@@ -18,8 +18,12 @@ class InputFile {
   InputFile& operator=(const InputFile&) = delete;
 
   // The next line without its end (\n or \r\n); false at end of file.
+  // Throws DataError for a line longer than set_max_line() allows.
   bool next_line(std::string_view& line);
   std::size_t line_number() const { return line_number_; }
+  // Bounds the lines next_line() takes (0: any length), so that a file
+  // with no line ends costs at most about twice the bound, not its size.
+  void set_max_line(std::size_t bytes) { max_line_ = bytes; }
 
   // Reads up to n bytes; returns how many were read (less only at end).
   std::size_t read(void* dst, std::size_t n);
@@ -45,6 +49,7 @@ class InputFile {
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
   std::size_t line_number_ = 0;
+  std::size_t max_line_ = 0;
 };
 
 }  // namespace alta::io
