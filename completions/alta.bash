@@ -38,6 +38,7 @@ _alta() {
     alta-read-exr) opts="$common --param --min --max --keep-invalid" ;;
     alta-write-exr) opts="$common --float --compression --fill --param --drop-bounds" ;;
     alta-read-text) opts="$common" ;;
+    alta-read-astm) opts="$common --degrees --radians" ;;
     alta-write-text) opts="$common --binary" ;;
     alta-reparam) opts="$common --to --list" ;;
     alta-clip) opts="$common --min --max --ymin --ymax" ;;
@@ -152,6 +153,6 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-read-text \
-  alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
+  alta-read-astm alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
   alta-diff alta-dump \
   alta-export-cpp alta-export-glsl alta-export-matlab

@@ -34,7 +34,7 @@ fi
 export PATH="$BIN:$T/pybin:$PATH" DATA T
 
 # Every tool (a check below fails when tools/ holds one this list lacks).
-TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-read-text alta-write-text
+TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-read-text alta-read-astm alta-write-text
 alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump
 alta-export-glsl alta-export-cpp alta-export-matlab"
 TOOLS=$(echo $TOOLS)
@@ -331,6 +331,21 @@ printf '#DIM 1 1\n#VS 1\n1 2 0.5\n2 3 0.25\n' >"$T/in/vs1.alta"
 printf '\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff' >"$T/in/garbage.bin"
 : >"$T/in/empty"
 
+# ASTM E1392 files in Cornell's layout (the header lines, VARS, then rows of
+# four angles in radians and values), two of them good and the others each
+# wrong in one way.
+astm_head='SAMPLE_NAME Blue Lucite\nNUM_POINTS %s\nVARS theta_i,phi_i,theta_s,phi_s,%s\n\n'
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.43,-0.26,0.03,0.04\n' 2 400nm,700nm >"$T/in/small.astm"
+printf "$astm_head"'0.87,0,0.57,0,1,2,3\r\n0.7 0 0.43 -0.26 4 5 6 ,\r\n' 2 B,G,R >"$T/in/rgb.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.43,-0.26,0.03\n' 2 400nm,700nm >"$T/in/fields.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.43,-0.26,0.03,0.04x\n' 2 400nm,700nm >"$T/in/word.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.43,-0.26,0.03,0.04\n' 3 400nm,700nm >"$T/in/count.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n' 1000000000000 400nm,700nm >"$T/in/huge.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n' 1 400nm,pol_i >"$T/in/column.astm"
+printf "$astm_head"'50,0,30,180,0.01,0.02\n' 1 400nm,700nm >"$T/in/degrees.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.4' 2 400nm,700nm >"$T/in/cut.astm"
+printf 'SAMPLE_NAME Blue Lucite\nNUM_POINTS 1\n\n0.87,0,0.57,0,0.01,0.02\n' >"$T/in/novars.astm"
+
 # Models: Lambert with kd per RGB channel as JSON (the form people write;
 # see model_file.h), and as alta-fit writes it; each cut short; a model of
 # an unknown component.
@@ -391,6 +406,7 @@ ok_cmd() {
     alta-read-exr) echo 'alta-read-exr "$T/in/rgba.exr"' ;;
     alta-write-exr) echo 'alta-write-exr "$T/in/slice.bin"' ;;
     alta-read-text) echo 'alta-read-text "$TXT"' ;;
+    alta-read-astm) echo 'alta-read-astm "$T/in/small.astm"' ;;
     alta-export-*) model_cmd "$1" '"$LAMBERT"' ;;
     *) [[ " $STREAM_TOOLS " == *" $1 "* ]] && stream_cmd "$1" '"$SMALL"' ;;
   esac
@@ -523,6 +539,53 @@ expect_error "MERL writer given non-directional data" 65 alta-write-merl "UNKNOW
   'printf "#DIM 3 3\n1 2 3 4 5 6\n" | alta-read-text | alta-write-merl > "$T/junk/unknown.binary"'
 expect_ok "MERL file of zeros reads" \
   'alta-read-merl "$T/in/merl-zero.binary" > /dev/null'
+
+# --- ASTM E1392 files --------------------------------------------------------
+
+expect_output "an ASTM file reads" "samples:         2" \
+  'alta-read-astm "$T/in/small.astm" | alta-info | grep "^samples:"'
+expect_output "an ASTM file reads from a pipe" "values:          spectral, per-steradian" \
+  'cat "$T/in/small.astm" | alta-read-astm | alta-info | grep "^values:"'
+expect_output "ASTM columns by name, CR LF lines" "0.87 0 0.57 0 3 2 1" \
+  'alta-read-astm "$T/in/rgb.astm" | alta-write-text | grep -v "^#" | head -n 1'
+expect_output "--degrees converts the angles" "0.8726646259971648 0 0.5235987755982988 3.141592653589793" \
+  'alta-read-astm --degrees "$T/in/degrees.astm" | alta-write-text | grep -v "^#" | cut -d" " -f1-4'
+run 'alta-read-astm -v "$T/in/small.astm" > /dev/null'
+if [ "$rc" -eq 0 ] &&
+   grep -qxF "alta-read-astm: read 2 rows (NUM_POINTS 2) of 4 angles in radians and 2 spectral values" "$T/err"; then
+  pass "alta-read-astm -v says what it read"
+else
+  fail "alta-read-astm -v says what it read" "exit status $rc, stderr:"
+  show_err
+fi
+expect_error "ASTM row with too few fields" 65 alta-read-astm "line 6 has 5 fields; VARS names 6 columns" \
+  'alta-read-astm "$T/in/fields.astm" > /dev/null'
+expect_error "ASTM field that is not a number" 65 alta-read-astm "line 6: field 6 (700nm) '0.04x' is not a number" \
+  'alta-read-astm "$T/in/word.astm" > /dev/null'
+expect_error "ASTM rows fewer than NUM_POINTS" 65 alta-read-astm "holds 2 rows, but NUM_POINTS (line 2) says 3" \
+  'alta-read-astm "$T/in/count.astm" > /dev/null'
+expect_error "ASTM NUM_POINTS of 10^12" 65 alta-read-astm "holds 1 rows, but NUM_POINTS (line 2) says 1000000000000" \
+  'cat "$T/in/huge.astm" | alta-read-astm > /dev/null'
+expect_error "ASTM file cut in a row" 65 alta-read-astm "line 6 has 3 fields" \
+  'alta-read-astm "$T/in/cut.astm" > /dev/null'
+expect_error "ASTM column alta does not know" 65 alta-read-astm "VARS names a column 'pol_i' that alta does not know" \
+  'alta-read-astm "$T/in/column.astm" > /dev/null'
+expect_error "ASTM file without VARS" 65 alta-read-astm "line 4 looks like a row of numbers, but no VARS line" \
+  'alta-read-astm "$T/in/novars.astm" > /dev/null'
+expect_error "ASTM header without VARS" 65 alta-read-astm "has no VARS line" \
+  'printf "SAMPLE_NAME x\nNUM_POINTS 1\n" | alta-read-astm > /dev/null'
+expect_error "ASTM angles in degrees taken as radians" 65 alta-read-astm \
+  "line 5: field 1 (theta_i) is 50, beyond 2 pi: the angles look like degrees (--degrees)" \
+  'alta-read-astm "$T/in/degrees.astm" > /dev/null'
+expect_ok "--radians takes any angle" 'alta-read-astm --radians "$T/in/degrees.astm" > /dev/null'
+expect_error "--degrees with --radians" 64 alta-read-astm "--degrees excludes --radians" \
+  'alta-read-astm --degrees --radians "$T/in/small.astm" > /dev/null'
+expect_error "empty ASTM file" 65 alta-read-astm "empty" \
+  'alta-read-astm < "$T/in/empty"'
+expect_error "ALTA text where an ASTM file is expected" 65 alta-read-astm "try alta-read-text" \
+  'alta-read-astm "$TXT"'
+expect_error "stream where an ASTM file is expected" 65 alta-read-astm "an alta stream already" \
+  'alta-read-astm < "$SMALL"'
 
 # --- OpenEXR images ---------------------------------------------------------
 
@@ -1005,7 +1068,7 @@ expect_error "--name not an identifier, whatever the model" 64 alta-export-matla
 
 # --- files that cannot be opened ------------------------------------------
 
-for t in alta-read-text alta-read-merl alta-read-exr; do
+for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm; do
   expect_error "missing input file ($t)" 66 "$t" "cannot open '$T/no/such/file'" \
     "$t \"\$T/no/such/file\" > /dev/null"
 done
@@ -1080,7 +1143,7 @@ expect_output "alta-clip --min -1e-3,-.5,-1 is accepted" "samples:         8100"
 # --- outputs --------------------------------------------------------------
 
 # The tools that write a stream (alta-fit a stream of models).
-for t in alta-read-text alta-read-merl alta-read-exr alta-reparam alta-clip alta-slice alta-eval alta-diff alta-fit; do
+for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm alta-reparam alta-clip alta-slice alta-eval alta-diff alta-fit; do
   cmd=$(ok_cmd "$t")
   expect_error "binary stream refused on a terminal ($t)" 73 "$t" "refusing to write" "\$PTY $cmd"
   if [ -s "$T/out" ]; then
