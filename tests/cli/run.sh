@@ -586,6 +586,10 @@ expect_error "ALTA text where an ASTM file is expected" 65 alta-read-astm "try a
   'alta-read-astm "$TXT"'
 expect_error "stream where an ASTM file is expected" 65 alta-read-astm "an alta stream already" \
   'alta-read-astm < "$SMALL"'
+expect_error "ASTM file where a stream is expected" 65 alta-info \
+  "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-info < "$T/in/small.astm"'
+expect_error "ASTM file where ALTA text is expected" 65 alta-read-text \
+  "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-read-text "$T/in/small.astm"'
 
 # --- OpenEXR images ---------------------------------------------------------
 

@@ -216,6 +216,9 @@ TEST(Stream, SaysWhatTheInputLooksLikeInstead) {
   merl[8] = static_cast<char>(180);
   f.write(merl + std::string(100, '\0'));
   expect_data_error(f.path(), "try alta-read-merl");
+  f.write(
+      "SAMPLE_NAME Blue Lucite\nNUM_POINTS 1\nVARS theta_i,phi_i,theta_s,phi_s,BRDF\n0,0,0,0,1\n");
+  expect_data_error(f.path(), "it looks like an ASTM E1392 text file, try alta-read-astm");
   f.write("");
   expect_data_error(f.path(), "empty");
 }

@@ -91,7 +91,7 @@ std::string describe_guess(ContentGuess g) {
     case ContentGuess::kMerlBinary:
       return "it looks like a MERL binary file, try alta-read-merl";
     case ContentGuess::kAstm:
-      return "it looks like an ASTM E1392 text file";
+      return "it looks like an ASTM E1392 text file, try alta-read-astm";
     case ContentGuess::kOpenExr:
       return "it looks like an OpenEXR image";
     case ContentGuess::kRglTensor:
