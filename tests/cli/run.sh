@@ -564,7 +564,7 @@ expect_error "ASTM field that is not a number" 65 alta-read-astm "line 6: field 
   'alta-read-astm "$T/in/word.astm" > /dev/null'
 expect_error "ASTM rows fewer than NUM_POINTS" 65 alta-read-astm "holds 2 rows, but NUM_POINTS (line 2) says 3" \
   'alta-read-astm "$T/in/count.astm" > /dev/null'
-expect_error "ASTM NUM_POINTS of 10^12" 65 alta-read-astm "holds 1 rows, but NUM_POINTS (line 2) says 1000000000000" \
+expect_error "ASTM NUM_POINTS of 10^12" 65 alta-read-astm "holds 1 row, but NUM_POINTS (line 2) says 1000000000000" \
   'cat "$T/in/huge.astm" | alta-read-astm > /dev/null'
 expect_error "ASTM file cut in a row" 65 alta-read-astm "line 6 has 3 fields" \
   'alta-read-astm "$T/in/cut.astm" > /dev/null'

@@ -207,7 +207,7 @@ TEST(Astm, NumPointsMustMatchTheRows) {
   EXPECT_EQ(error_of("NUM_POINTS 3\n" + kVars + "0,0,0,0,1,2,3\n0,0,0,0,1,2,3\n"),
             "truncated ASTM file? file.astm holds 2 rows, but NUM_POINTS (line 1) says 3");
   EXPECT_EQ(error_of("NUM_POINTS 1\n" + kVars + "0,0,0,0,1,2,3\n\n0,0,0,0,1,2,3\n"),
-            "file.astm line 5 is row 2, but NUM_POINTS (line 1) says 1 rows");
+            "file.astm line 5 is row 2, but NUM_POINTS (line 1) says 1 row");
   EXPECT_CONTAINS(error_of("NUM_POINTS many\n" + kVars),
                   "line 1: NUM_POINTS needs a count of rows, not 'many'");
   EXPECT_CONTAINS(error_of("NUM_POINTS -1\n" + kVars), "not '-1'");
@@ -238,7 +238,7 @@ TEST(Astm, HugeNumPointsCostsNothing) {
     FAIL() << "read";
   } catch (const DataError& e) {
     EXPECT_CONTAINS(std::string(e.what()),
-                    "holds 1 rows, but NUM_POINTS (line 1) says 1000000000000");
+                    "holds 1 row, but NUM_POINTS (line 1) says 1000000000000");
   }
   EXPECT_FALSE(counter.count.has_value());
   EXPECT_FALSE(counter.finished);

@@ -27,7 +27,7 @@ void run(alta::cli::Tool& tool, const Options& o) {
   std::string values = std::to_string(s.values) + " " +
                        std::string(alta::param::name(s.output_kind)) + " value" +
                        (s.values == 1 ? "" : "s");
-  tool.verbose("read " + std::to_string(s.rows) + " rows" +
+  tool.verbose("read " + std::to_string(s.rows) + (s.rows == 1 ? " row" : " rows") +
                (s.num_points ? " (NUM_POINTS " + std::to_string(*s.num_points) + ")" : "") +
                " of " + (s.three_angles ? "3 angles (phi_i = 0)" : "4 angles") + " in " +
                (s.angle_unit == alta::io::AngleUnit::kDegrees ? "degrees" : "radians") + " and " +

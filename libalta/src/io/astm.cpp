@@ -55,6 +55,9 @@ struct Column {
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
+// "1 row", "2 rows".
+std::string rows_of(std::uint64_t n) { return std::to_string(n) + (n == 1 ? " row" : " rows"); }
+
 std::string line_ref(const InputFile& in) {
   return in.name() + " line " + std::to_string(in.line_number());
 }
@@ -356,7 +359,7 @@ std::uint64_t read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bo
     if (p.num_points && rows == *p.num_points)
       throw DataError(line_ref(in) + " is row " + std::to_string(rows + 1) + ", but NUM_POINTS " +
                       "(line " + std::to_string(p.num_points_line) + ") says " +
-                      std::to_string(*p.num_points) + " rows");
+                      rows_of(*p.num_points));
     if (l.three_angles) pos[kPhiI] = 0;
     block.push_back(pos.data(), val.data());
     ++rows;
@@ -366,8 +369,8 @@ std::uint64_t read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bo
     }
   }
   if (p.num_points && rows != *p.num_points)
-    throw DataError("truncated ASTM file? " + in.name() + " holds " + std::to_string(rows) +
-                    " rows, but NUM_POINTS (line " + std::to_string(p.num_points_line) + ") says " +
+    throw DataError("truncated ASTM file? " + in.name() + " holds " + rows_of(rows) +
+                    ", but NUM_POINTS (line " + std::to_string(p.num_points_line) + ") says " +
                     std::to_string(*p.num_points));
   if (block.size()) sink.append(block.view());
   return rows;
