@@ -17,7 +17,7 @@ export PATH=$bin:$PATH
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/alta-corpus.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr}
+mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr,astm}
 
 # ALTA data: the two small fixtures as they are, the first rows of the
 # others, and a file of each kind the reader tells apart.
@@ -111,3 +111,30 @@ alta-read-exr --keep-invalid rgba.exr | alta-write-exr >alta-half.exr
 { printf '\x01'; cat alta-half.exr; } >"$out/exr/alta-half-zip.seed"
 alta-read-exr rgba.exr | alta-write-exr --float --compression none --fill 0 >alta-float.exr
 { printf '\x00'; cat alta-float.exr; } >"$out/exr/alta-float-filled.seed"
+
+# ASTM E1392: the first byte chooses the unit of the angles (astm.cpp), 0
+# for none. A file laid out as Cornell's are (their header keys, blank
+# lines, four angles in radians to six decimals, 31 wavelengths; numbers
+# made up here), and a file of each layout the reader tells apart.
+cd "$out/astm"
+python3 - <<'PY'
+import math
+keys = ["LAB_NAME A lab", "LAB_ADD 1 A Street", "LAB_OPERATOR An Operator", "",
+        "SYSTEM_NAME A gonioreflectometer", "APERTURE Circular", "", "SAMPLE_NAME A sample",
+        "SAMPLE_TYPE Acrylic", "", "MEAS_NAME BRDF", "FILE_NAME cornell-layout.astm",
+        "MEAS_DATE UNKNOWN", "NUM_POINTS 10"]
+waves = ",".join("%dnm" % w for w in range(400, 701, 10))
+rows = []
+for i in range(10):
+    ti, ts, ps = 0.174533 * (1 + i % 8), 0.1 * (i + 1), -math.pi + 0.7 * i
+    vals = ",".join("%.6f" % (0.01 * (i + 1) * (1 + k / 31) ** 2) for k in range(31))
+    rows.append("%.6f,%.6f,%.6f,%.6f,%s" % (ti, 0, ts, ps, vals))
+text = "\n".join(keys + ["VARS theta_i,phi_i,theta_s,phi_s," + waves, ""] + rows) + "\n"
+open("cornell-layout.seed", "wb").write(b"\x00" + text.encode())
+PY
+printf '\x00SAMPLE_NAME rgb\r\nNUM_POINTS 2\r\nVARS B, G, R, phi_s, theta_s, phi_i, theta_i\r\n\r\n3, 2, 1, -2.5, 0.5, 0.25, 0.125,\r\n6 5 4 -3 0.75 -1 1e-1\r\n' >rgb.seed
+printf '\x00VARS theta_i phi_i theta_s phi_s X Y Z\n0 0 0.5 3.14 0.25 0.5 0.75\n' >xyz.seed
+printf '\x00NUM_POINTS 1\nVARS theta_i,phi_i,theta_s,phi_s,BRDF\n0.1,0.2,0.3,0.4,0.5\n' >brdf.seed
+printf '\x00VARS theta_i,theta_s,phi_s,400nm,412.5nm,425 nm\n0.5,0.25,-3,1,2,3\n0.5,0.5,3,4,5,6\n' >three-angles.seed
+printf '\x02LAB_NAME x\nNUM_POINTS 2\nVARS theta_i,phi_i,theta_s,phi_s,R,G,B\n45,0,30,180,1,2,3\n80,-90,10,90,4,5,6\n' >degrees.seed
+printf '\x00NUM_POINTS 3\nVARS theta_i,phi_i,theta_s,phi_s,R,G,B\n0,0,0,0,1,2,3\n0,0,0,0,1,,3\n' >wrong-row.seed

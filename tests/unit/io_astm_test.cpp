@@ -188,6 +188,11 @@ TEST(Astm, RowsWithTheWrongNumberOfFields) {
   EXPECT_CONTAINS(error_of(kVars + "0,0,0,0,1,,3\n"),
                   "file.astm line 2: field 6 (G) is empty; fields are separated by one comma");
   EXPECT_CONTAINS(error_of(kVars + ",0,0,0,0,1,2,3\n"), "field 1 (theta_i) is empty");
+  // An empty field beyond the columns, then another field (a fuzzing
+  // finding: the message named the column after the last).
+  EXPECT_CONTAINS(error_of(kVars + "0,0,0,0,1,2,3,,4\n"),
+                  "file.astm line 2 has more than 7 fields");
+  EXPECT_CONTAINS(error_of(kVars + "0,0,0,0,1,2,3,\r,4\n"), "line 2 has more than 7 fields");
 }
 
 TEST(Astm, FieldsThatAreNotFiniteNumbers) {

@@ -319,7 +319,7 @@ std::uint64_t read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bo
         if (!empty) empty = n;
         continue;
       }
-      if (empty)
+      if (empty && empty <= columns)
         throw DataError(line_ref(in) + ": " + field_ref(empty - 1) +
                         " is empty; fields are separated by one comma");
       if (n > columns)
