@@ -84,10 +84,16 @@ if [ -d "$ROOT/shared" ]; then
   run_in "$W" readme/exr '
 alta-read-exr -v $SHARED/alta/data-example-01.exr | alta-fit --model "lambert + beckmann" > fabric.model
 alta-eval gold.model --grid STARK_2D --resolution 512,512 \
-    --min 0.0009765625,0.0009765625 --max 0.9990234375,0.9990234375 \
   | alta-write-exr --fill 0 > gold-fit.exr
-alta-read-exr -v gold-fit.exr | alta-info'
+alta-read-exr -v gold-fit.exr | alta-info
+alta-read-text $SHARED/alta/Kirby2.dat > kirby2.stream
+alta-eval $SHARED/alta/Kirby2.brdf kirby2.stream | alta-compare kirby2.stream -'
 fi
+# The README's MERL slice as an image on MERL's own bins.
+run_in "$W" readme/merl-slice-exr '
+alta-read-merl gold.binary | alta-slice --param RUSIN_TH_TD_PD --fix phi_d=90deg \
+  | alta-write-exr > gold-slice.exr
+alta-read-exr -v gold-slice.exr | alta-info'
 # The README's pictures: readme/merl's slice and its fit's error.
 run_in "$W" readme/png '
 alta-read-merl gold.binary | alta-slice --param RUSIN_TH_TD_PD --fix phi_d=90deg > gold-slice.stream
