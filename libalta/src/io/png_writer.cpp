@@ -264,25 +264,7 @@ void PngWriter::begin(const stream::Header& h) {
   if (++datasets_ > 1)
     throw DataError("the stream holds more than one dataset, and a PNG image shows one");
   header_ = h;
-  auto& p = header_.parametrization;
-  if (p == param::Parametrization::kUnknownInput) {
-    if (!options_.parametrization)
-      throw DataError(
-          "the data's parametrization is UNKNOWN_INPUT, and an image's pixels need "
-          "to know what their two coordinates are: say it with " +
-          field("parametrization"));
-    if (h.dim_in != 2)
-      throw DataError("a PNG image shows a dataset of 2 coordinates, and this one has " +
-                      std::to_string(h.dim_in));
-    p = *options_.parametrization;
-  } else if (options_.parametrization && *options_.parametrization != p) {
-    throw DataError("the data is in " + std::string(param::name(p)) + ", not " +
-                    std::string(param::name(*options_.parametrization)) + " (" +
-                    field("parametrization") + "), which names what UNKNOWN_INPUT data is");
-  }
-  if (!has_image_layout(p))
-    throw DataError("a PNG image shows a dataset of 2 coordinates, and this one has " +
-                    std::to_string(h.dim_in) + " (" + std::string(param::name(p)) + ")");
+  header_.parametrization = image_parametrization(h, options_.parametrization, "a PNG image shows");
 
   // What the picture shows: a preview of RGB (or XYZ) values, or one value.
   const bool rgb = is_rgb(h), xyz = is_xyz(h);

@@ -130,6 +130,31 @@ bool well_filled(const std::vector<double>& coords, const std::vector<double>& v
 
 }  // namespace
 
+param::Parametrization image_parametrization(const stream::Header& h,
+                                             std::optional<param::Parametrization> given,
+                                             const std::string& holds) {
+  param::Parametrization p = h.parametrization;
+  if (p == param::Parametrization::kUnknownInput) {
+    if (!given)
+      throw DataError(
+          "the data's parametrization is UNKNOWN_INPUT, and an image's pixels need "
+          "to know what their two coordinates are: say it with " +
+          field("parametrization"));
+    if (h.dim_in != 2)
+      throw DataError(holds + " a dataset of 2 coordinates, and this one has " +
+                      std::to_string(h.dim_in));
+    p = *given;
+  } else if (given && *given != p) {
+    throw DataError("the data is in " + std::string(param::name(p)) + ", not " +
+                    std::string(param::name(*given)) + " (" + field("parametrization") +
+                    "), which names what UNKNOWN_INPUT data is");
+  }
+  if (!has_image_layout(p))
+    throw DataError(holds + " a dataset of 2 coordinates, and this one has " +
+                    std::to_string(h.dim_in) + " (" + std::string(param::name(p)) + ")");
+  return p;
+}
+
 std::string describe_grid(const SampleGrid& g) {
   switch (g.kind) {
     case GridKind::kAltaLayout:

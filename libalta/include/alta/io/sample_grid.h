@@ -20,11 +20,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "alta/io/image_layout.h"
 #include "alta/param/parametrization.h"
+#include "alta/stream/header.h"
 
 namespace alta::io {
 
@@ -66,6 +68,15 @@ struct SampleGrid {
 // two samples fall on one pixel (naming both).
 SampleGrid place_on_grid(param::Parametrization p, const std::vector<double>& coords,
                          const std::string& what);
+
+// The parametrization of an image of the dataset h: its own, or `given`
+// (a writer's --param) for UNKNOWN_INPUT data, which must then agree.
+// Throws DataError, its message starting with `holds` ("an OpenEXR image
+// holds"), when the two disagree, when UNKNOWN_INPUT data has no `given`,
+// or when the parametrization has other than 2 coordinates.
+param::Parametrization image_parametrization(const stream::Header& h,
+                                             std::optional<param::Parametrization> given,
+                                             const std::string& holds);
 
 // A phrase naming a grid for messages: "ALTA's layout of STARK_2D", "the
 // samples' own grid", "the samples' rectilinear grid".
