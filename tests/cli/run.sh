@@ -551,6 +551,20 @@ expect_output "ASTM columns by name, CR LF lines" "0.87 0 0.57 0 3 2 1" \
   'alta-read-astm "$T/in/rgb.astm" | alta-write-text | grep -v "^#" | head -n 1'
 expect_output "--degrees converts the angles" "0.8726646259971648 0 0.5235987755982988 3.141592653589793" \
   'alta-read-astm --degrees "$T/in/degrees.astm" | alta-write-text | grep -v "^#" | cut -d" " -f1-4'
+run 'alta-read-astm --degrees "$T/in/small.astm" > /dev/null'
+if [ "$rc" -eq 0 ] && grep -q "^alta-read-astm: warning: every angle is within 2 pi (the largest is .*): the file may be in radians" "$T/err"; then
+  pass "--degrees on a file whose angles all look like radians warns"
+else
+  fail "--degrees on a file whose angles all look like radians warns" "exit status $rc, stderr:"
+  show_err
+fi
+run 'alta-read-astm --degrees "$T/in/degrees.astm" > /dev/null'
+if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ]; then
+  pass "--degrees on a file of degrees is silent"
+else
+  fail "--degrees on a file of degrees is silent" "exit status $rc, stderr:"
+  show_err
+fi
 run 'alta-read-astm -v "$T/in/small.astm" > /dev/null'
 if [ "$rc" -eq 0 ] &&
    grep -qxF "alta-read-astm: read 2 rows (NUM_POINTS 2) of 4 angles in radians and 2 spectral values" "$T/err"; then

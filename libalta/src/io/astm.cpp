@@ -19,9 +19,6 @@ namespace alta::io {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180;
-// Angles of a direction need no more than 2 pi; the slack allows for the
-// rounding of files that print them to a few decimals (Cornell's: six).
-constexpr double kRadiansLimit = 2 * std::numbers::pi + 1e-3;
 
 constexpr std::array<std::string_view, 4> kAngleNames = {"theta_i", "phi_i", "theta_s", "phi_s"};
 constexpr int kPhiI = 1;
@@ -275,9 +272,10 @@ void parse_header(InputFile& in, ParsedHeader& p) {
                   "('VARS theta_i,phi_i,theta_s,phi_s,...') before its rows");
 }
 
-// Reads the rows after VARS into sink, in blocks.
-std::uint64_t read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bool checked_unit,
-                        stream::SampleSink& sink) {
+// Reads the rows after VARS into sink, in blocks; counts them, and keeps the
+// largest angle as written, in summary.
+void read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bool checked_unit,
+               stream::SampleSink& sink, AstmReadSummary& summary) {
   const Layout& l = *p.layout;
   const std::size_t columns = l.columns.size();
   const std::string names = [&] {
@@ -294,6 +292,7 @@ std::uint64_t read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bo
   std::array<double, 4> pos{};
   std::vector<double> val(static_cast<std::size_t>(l.values));
   std::uint64_t rows = 0;
+  double largest_angle = 0;
   const auto field_ref = [&](std::size_t k) {
     return "field " + std::to_string(k + 1) + " (" + l.columns[k].name + ")";
   };
@@ -342,10 +341,11 @@ std::uint64_t read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bo
                         in_quotes(std::string(text)) + " is not a finite number");
       const Column& c = l.columns[n - 1];
       if (c.angle >= 0) {
-        if (checked_unit && std::abs(v) > kRadiansLimit)
+        if (checked_unit && std::abs(v) > kAstmRadiansLimit)
           throw DataError(line_ref(in) + ": " + field_ref(n - 1) + " is " + std::string(text) +
                           ", beyond 2 pi: the angles look like degrees (" + field("angle_unit") +
                           ")");
+        largest_angle = std::max(largest_angle, std::abs(v));
         pos[static_cast<std::size_t>(c.angle)] = unit == AngleUnit::kDegrees ? v * kDegree : v;
       } else {
         val[static_cast<std::size_t>(c.value)] = v;
@@ -373,7 +373,8 @@ std::uint64_t read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bo
                     ", but NUM_POINTS (line " + std::to_string(p.num_points_line) + ") says " +
                     std::to_string(*p.num_points));
   if (block.size()) sink.append(block.view());
-  return rows;
+  summary.rows = rows;
+  summary.largest_angle = largest_angle;
 }
 
 }  // namespace
@@ -430,7 +431,7 @@ AstmReadSummary read_astm(const std::string& path, stream::SampleSink& sink,
   summary.three_angles = l.three_angles;
   summary.angle_unit = options.angle_unit.value_or(AngleUnit::kRadians);
   sink.begin(h);
-  summary.rows = read_rows(in, p, summary.angle_unit, !options.angle_unit.has_value(), sink);
+  read_rows(in, p, summary.angle_unit, !options.angle_unit.has_value(), sink, summary);
   sink.finish();
   return summary;
 }

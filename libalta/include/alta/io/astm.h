@@ -40,6 +40,10 @@ enum class AngleUnit { kRadians, kDegrees };
 inline constexpr std::size_t kMaxAstmLineBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxAstmHeaderBytes = std::size_t{1} << 20;
 
+// Angles of a direction need no more than 2 pi; the slack allows for the
+// rounding of files that print them to a few decimals (Cornell's: six).
+inline constexpr double kAstmRadiansLimit = 2 * 3.14159265358979323846 + 1e-3;
+
 struct AstmReadOptions {
   // The unit of the file's angles. Without one: radians, and a file with
   // an angle beyond 2 pi, which radians of a direction never need, is
@@ -55,6 +59,10 @@ struct AstmReadSummary {
   int values = 0;             // value columns
   bool three_angles = false;  // no phi_i column: phi_i = 0
   AngleUnit angle_unit = AngleUnit::kRadians;
+  // The largest absolute angle, as the file writes it (in its unit): a
+  // file read as degrees whose angles all lie within 2 pi is likely in
+  // radians, which alta-read-astm says.
+  double largest_angle = 0;
 };
 
 // Reads an ASTM E1392 file (path "-" for stdin) as one dataset into sink,
