@@ -256,6 +256,27 @@ TEST(AltaText, WritesMetadataKeysThatReadBackAsMetadata) {
   }
 }
 
+// Metadata whose lines would mark an ALTA function file (an ASTM file's
+// header line "FUNC x" or "ALTA_FUNC x" kept as metadata) reads back as
+// data with that metadata, not as a model.
+TEST(AltaText, WritesMetadataKeysThatMarkFunctionFilesEscaped) {
+  SampleCollector::Dataset d;
+  d.header.dim_in = 1;
+  d.header.dim_out = 1;
+  d.header.metadata = {{"FUNC", "x"}, {"ALTA_FUNC", "y"}, {"ALTA", "FUNC z"}, {"ALTAFUNC", "w"}};
+  const double in = 0.5, value = 2;
+  d.samples = stream::SampleBlock(1, 1, false);
+  d.samples.push_back(&in, &value);
+  for (bool binary : {false, true}) {
+    const std::string written = write_text(d, binary);
+    EXPECT_EQ(written.find("\n#FUNC"), std::string::npos) << written;
+    EXPECT_NE(written.find("\n#ALTAFUNC w"), std::string::npos) << written;
+    auto back = read_text(written);
+    EXPECT_EQ(back.header.metadata, d.header.metadata) << written;
+    EXPECT_EQ(back.samples.values(), d.samples.values());
+  }
+}
+
 TEST(AltaBinary, RefusesBoundsAndReportsTruncation) {
   SampleCollector::Dataset d;
   d.header.dim_in = 1;

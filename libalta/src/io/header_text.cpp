@@ -1,5 +1,7 @@
 #include "alta/io/header_text.h"
 
+#include <algorithm>
+#include <iterator>
 #include <utility>
 
 #include "alta/error.h"
@@ -57,7 +59,14 @@ std::string escape_header_key(std::string_view key) {
     else
       out += c;
   }
-  if (header_key_use(key) != HeaderKeyUse::kMetadata)
+  // The keys whose lines mark another format to the content guess
+  // (stream/sniff.cpp: ALTA's function files start "#ALTA FUNC",
+  // "#ALTA_FUNC" or "#FUNC "): written as they are, a data file with such
+  // metadata (an ASTM header line "FUNC x") would read back as a model.
+  static constexpr std::string_view kFormatMarks[] = {"ALTA", "ALTA_FUNC", "FUNC"};
+  const bool marks_a_format =
+      std::find(std::begin(kFormatMarks), std::end(kFormatMarks), key) != std::end(kFormatMarks);
+  if (header_key_use(key) != HeaderKeyUse::kMetadata || marks_a_format)
     out.replace(0, 1, hex_escape(static_cast<unsigned char>(key[0])));
   return out;
 }

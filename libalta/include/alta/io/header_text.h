@@ -33,8 +33,10 @@ HeaderKeyUse header_key_use(std::string_view key);
 // A metadata key as a header line of escaped values writes it: escaped as
 // a value is, every space too (the key ends at the first), and, when it is
 // one of the keys that read_alta_data gives a meaning to (DIM, VERSION,
-// HISTORY, ...), with its first letter written "\xHH", so that it reads back
-// as the metadata it is rather than as that key.
+// HISTORY, ...) or one whose line the content guess takes for another
+// format's mark (FUNC, ALTA_FUNC, ALTA: a function file's), with its first
+// letter written "\xHH", so that it reads back as the metadata it is rather
+// than as that key.
 std::string escape_header_key(std::string_view key);
 
 // The value escape_header_text was given. Throws DataError (naming `where`)
