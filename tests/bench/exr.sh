@@ -14,13 +14,14 @@
 # and time(1) start, with the variables exported below.
 # shellcheck disable=SC2016
 set -euo pipefail
+NAME=exr.sh
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 build=$(cd "${1:-build}" && pwd)
 runs=${ALTA_BENCH_RUNS:-10}
 shared=${ALTA_SHARED_DATA:-$(dirname "$0")/../../../shared/data}
 export BIN=$build/bin F=$shared/alta/data-example-01.exr
-die() { echo "exr.sh: $*" >&2; exit 2; }
 [[ -r $F ]] || die "no $F (the shared data)"
-for t in hyperfine jq /usr/bin/time; do command -v "$t" >/dev/null || die "$t is missing"; done
 W=$(mktemp -d)
 export W
 trap 'rm -rf "$W"' EXIT
@@ -35,28 +36,8 @@ cat >"$W/m.json" <<'JSON'
 JSON
 # A full MERL file: the model at every cell MERL holds above the horizon.
 "$BIN/alta-eval" "$W/m.json" --grid merl | "$BIN/alta-write-merl" >"$W/full.merl"
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
-echo "load average $(cut -d' ' -f1-3 /proc/loadavg); $runs runs each"
-printf '%-52s %8s %8s %8s %8s  %s\n' benchmark "median s" "min s" "cpu s" "peak MiB" target
-bench() {  # NAME TARGET_S COMMAND
-  hyperfine --style none --runs "$runs" --warmup 1 --export-json "$W/hf.json" "$3" >/dev/null 2>"$W/hf.err" ||
-    { cat "$W/hf.err" >&2; die "'$1' failed"; }
-  : >"$W/time.all"
-  for ((i = 0; i < runs; ++i)); do
-    /usr/bin/time -f '%U %S %M' -o "$W/time.one" sh -c "$3"
-    cat "$W/time.one" >>"$W/time.all"
-  done
-  local wall best cpu rss verdict=""
-  wall=$(jq '.results[0].median' "$W/hf.json")
-  best=$(jq '.results[0].min' "$W/hf.json")
-  cpu=$(awk '{ print $1 + $2 }' "$W/time.all" | median)
-  rss=$(awk '$3 > m { m = $3 } END { printf "%.1f", m / 1024 }' "$W/time.all")
-  if [[ $2 != - ]]; then
-    verdict="<= $2 s: $(awk -v a="$wall" -v b="$2" 'BEGIN { print a <= b ? "pass" : "MISS" }')"
-  fi
-  printf '%-52s %8.3f %8.3f %8.2f %8s  %s\n' "$1" "$wall" "$best" "$cpu" "$rss" "$verdict"
-}
+bench_heading
 
 bench "write-exr 512 x 512 RGB (half, zip)" - '"$BIN/alta-write-exr" "$W/s.bin" > "$W/o.exr"'
 bench "write-exr 512 x 512 RGB (half, piz)" - \

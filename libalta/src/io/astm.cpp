@@ -326,19 +326,10 @@ void read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bool checke
                         " fields; VARS names " + std::to_string(columns) + " columns (" + names +
                         ")");
       const std::string_view text(tok, static_cast<std::size_t>(tok_end - tok));
-      const char* b = tok;
-      if (*b == '+') ++b;
       double v = 0;
-      const auto [ptr, ec] = std::from_chars(b, tok_end, v);
-      if (ec == std::errc::result_out_of_range && ptr == tok_end)
+      if (const auto f = util::read_number_field(text, v); f != util::NumberField::kNumber)
         throw DataError(line_ref(in) + ": " + field_ref(n - 1) + " " +
-                        in_quotes(std::string(text)) + " is out of range");
-      if (ec != std::errc() || ptr != tok_end)
-        throw DataError(line_ref(in) + ": " + field_ref(n - 1) + " " +
-                        in_quotes(std::string(text)) + " is not a number");
-      if (!std::isfinite(v))
-        throw DataError(line_ref(in) + ": " + field_ref(n - 1) + " " +
-                        in_quotes(std::string(text)) + " is not a finite number");
+                        in_quotes(std::string(text)) + " " + std::string(util::problem_of(f)));
       const Column& c = l.columns[n - 1];
       if (c.angle >= 0) {
         if (checked_unit && std::abs(v) > kAstmRadiansLimit)

@@ -25,6 +25,32 @@ inline std::string shortest_number(double x) {
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
+// A whole field of a text file read as a number (a leading '+' allowed, as
+// C's strtod takes it), and what is wrong with it when it is not one.
+enum class NumberField { kNumber, kNotANumber, kOutOfRange, kNotFinite };
+inline NumberField read_number_field(std::string_view text, double& v) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (b != e && *b == '+') ++b;
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec == std::errc::result_out_of_range && ptr == e) return NumberField::kOutOfRange;
+  if (ec != std::errc() || ptr != e) return NumberField::kNotANumber;
+  return std::isfinite(v) ? NumberField::kNumber : NumberField::kNotFinite;
+}
+inline std::string_view problem_of(NumberField f) {
+  switch (f) {
+    case NumberField::kNumber:
+      break;
+    case NumberField::kNotANumber:
+      return "is not a number";
+    case NumberField::kOutOfRange:
+      return "is out of range";
+    case NumberField::kNotFinite:
+      return "is not a finite number";
+  }
+  return "";
+}
+
 inline std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);

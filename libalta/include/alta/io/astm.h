@@ -26,12 +26,11 @@
 #include <string>
 #include <vector>
 
+#include "alta/io/angle_unit.h"
 #include "alta/param/output.h"
 #include "alta/stream/sink.h"
 
 namespace alta::io {
-
-enum class AngleUnit { kRadians, kDegrees };
 
 // Lines longer than this are refused (a row of 4 angles and 4096 values
 // takes far less), and so is a header longer than kMaxAstmHeaderBytes
