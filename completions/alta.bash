@@ -43,6 +43,10 @@ _alta() {
       ;;
     alta-read-text) opts="$common" ;;
     alta-read-astm) opts="$common --degrees --radians" ;;
+    alta-read-table)
+      opts="$common --columns --param --degrees --radians --select --lambda-unit --kind --units"
+      opts+=" --delimiter --comment"
+      ;;
     alta-write-text) opts="$common --binary" ;;
     alta-reparam) opts="$common --to --list" ;;
     alta-clip) opts="$common --min --max --ymin --ymax" ;;
@@ -164,6 +168,6 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text \
-  alta-read-astm alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
+  alta-read-astm alta-read-table alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
   alta-diff alta-dump \
   alta-export-cpp alta-export-glsl alta-export-matlab

@@ -34,7 +34,7 @@ fi
 export PATH="$BIN:$T/pybin:$PATH" DATA T
 
 # Every tool (a check below fails when tools/ holds one this list lacks).
-TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-read-astm alta-write-text
+TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-read-astm alta-read-table alta-write-text
 alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump
 alta-export-glsl alta-export-cpp alta-export-matlab"
 TOOLS=$(echo $TOOLS)
@@ -336,6 +336,7 @@ printf '\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff' >"$T/i
 # wrong in one way.
 astm_head='SAMPLE_NAME Blue Lucite\nNUM_POINTS %s\nVARS theta_i,phi_i,theta_s,phi_s,%s\n\n'
 printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.43,-0.26,0.03,0.04\n' 2 400nm,700nm >"$T/in/small.astm"
+printf '# lab scan\nti,to,lambda,f\n30,-30,633,2\n10,20,532,1\n' >"$T/in/lab.csv"
 printf "$astm_head"'0.87,0,0.57,0,1,2,3\r\n0.7 0 0.43 -0.26 4 5 6 ,\r\n' 2 B,G,R >"$T/in/rgb.astm"
 printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.43,-0.26,0.03\n' 2 400nm,700nm >"$T/in/fields.astm"
 printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.43,-0.26,0.03,0.04x\n' 2 400nm,700nm >"$T/in/word.astm"
@@ -408,6 +409,7 @@ ok_cmd() {
     alta-write-png) echo 'alta-write-png "$T/in/slice.bin"' ;;
     alta-read-text) echo 'alta-read-text "$TXT"' ;;
     alta-read-astm) echo 'alta-read-astm "$T/in/small.astm"' ;;
+    alta-read-table) echo 'alta-read-table --degrees --columns theta_i=ti,theta_o=to,value=f "$T/in/lab.csv"' ;;
     alta-export-*) model_cmd "$1" '"$LAMBERT"' ;;
     *) [[ " $STREAM_TOOLS " == *" $1 "* ]] && stream_cmd "$1" '"$SMALL"' ;;
   esac
@@ -605,6 +607,52 @@ expect_error "ASTM file where a stream is expected" 65 alta-info \
   "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-info < "$T/in/small.astm"'
 expect_error "ASTM file where ALTA text is expected" 65 alta-read-text \
   "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-read-text "$T/in/small.astm"'
+
+# --- tables ----------------------------------------------------------------
+
+TABLE='alta-read-table --degrees "$T/in/lab.csv"'
+expect_output "a table reads, -30 deg the view on the far side" "0.5235987755982988 0 0.5235987755982988 3.141592653589793 2" \
+  "$TABLE"' --columns theta_i=ti,theta_o=to,value=f | alta-write-text | grep -v "^#" | head -n 1'
+expect_output "a lambda column makes a dataset per wavelength" "wavelengths:     633
+wavelengths:     532" \
+  "$TABLE"' --columns theta_i=1,theta_o=2,value=4,lambda=3 | alta-info | grep "^wavelengths:"'
+expect_output "--select keeps the rows of one wavelength" "samples:         1" \
+  "$TABLE"' --columns theta_i=1,theta_o=2,value=4,lambda=3 --select lambda=532 | alta-info | grep "^samples:"'
+run "$TABLE"' -v --columns theta_i=ti,theta_o=to,value=f > /dev/null'
+if [ "$rc" -eq 0 ] && grep -qF "alta-read-table: read 2 rows after a header row, fields separated by commas: theta_l=1 (ti), theta_v=2 (to), value=4 (f)" "$T/err" &&
+   grep -qF "read 1 negative polar angle as the direction it means" "$T/err"; then
+  pass "alta-read-table -v says what it read"
+else
+  fail "alta-read-table -v says what it read" "exit status $rc, stderr:"
+  show_err
+fi
+expect_error "a table's angles need a unit" 64 alta-read-table "say degrees or radians (--degrees or --radians)" \
+  'alta-read-table --columns theta_i=1,theta_o=2,value=4 "$T/in/lab.csv"'
+expect_error "a column the table does not have" 64 alta-read-table "theta_v is column 'tv', but the table has no such column; its columns are 'ti', 'to', 'lambda', 'f' (--columns)" \
+  "$TABLE"' --columns theta_i=ti,theta_o=tv,value=f'
+expect_error "a coordinate without a column" 64 alta-read-table "no column for theta_v of SPHERICAL_TL_PL_TV_PV (--columns" \
+  "$TABLE"' --columns theta_i=ti,value=f'
+expect_error "a name that is no coordinate" 64 alta-read-table "SPHERICAL_TL_PL_TV_PV has no coordinate 'theta_h'" \
+  "$TABLE"' --columns theta_h=1,value=f'
+expect_error "rgb needs three value columns" 64 alta-read-table "rgb values take 3 value columns, not 1 (--kind)" \
+  "$TABLE"' --columns theta_i=1,theta_o=2,value=4 --kind rgb'
+expect_error "a row with a missing field" 65 alta-read-table "line 3 has 2 fields, but the table has 3 columns" \
+  'printf "ti,to,f\n0,10,1\n0,10\n" | alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3'
+expect_error "a field that is not a number" 65 alta-read-table "line 2: field 3 (value) 'x' is not a number" \
+  'printf "ti,to,f\n0,10,x\n" | alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3'
+expect_error "a selection that keeps no row" 65 alta-read-table "no row of 2 is selected" \
+  "$TABLE"' --columns theta_i=1,theta_o=2,value=4,lambda=3 --select lambda=400'
+expect_error "a stream where a table is expected" 65 alta-read-table "an alta stream already" \
+  'alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3 < "$SMALL"'
+expect_error "an unknown --delimiter" 64 alta-read-table "--delimiter is comma, tab, semicolon or blank" \
+  "$TABLE"' --columns theta_i=1,theta_o=2,value=4 --delimiter pipe'
+run 'printf "t,u,f\n0.1,0.2,1\n" | alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3 > /dev/null'
+if [ "$rc" -eq 0 ] && grep -q "^alta-read-table: warning: every angle is within 2 pi (the largest is 0.2): the table may be in radians" "$T/err"; then
+  pass "--degrees on a table whose angles look like radians warns"
+else
+  fail "--degrees on a table whose angles look like radians warns" "exit status $rc, stderr:"
+  show_err
+fi
 
 # --- OpenEXR images ---------------------------------------------------------
 

@@ -17,7 +17,7 @@ export PATH=$bin:$PATH
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/alta-corpus.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr,astm}
+mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr,astm,table}
 
 # ALTA data: the two small fixtures as they are, the first rows of the
 # others, and a file of each kind the reader tells apart.
@@ -143,3 +143,12 @@ printf '\x00NUM_POINTS 1\nVARS theta_i,phi_i,theta_s,phi_s,BRDF\n0.1,0.2,0.3,0.4
 printf '\x00VARS theta_i,theta_s,phi_s,400nm,412.5nm,425 nm\n0.5,0.25,-3,1,2,3\n0.5,0.5,3,4,5,6\n' >three-angles.seed
 printf '\x02LAB_NAME x\nNUM_POINTS 2\nVARS theta_i,phi_i,theta_s,phi_s,R,G,B\n45,0,30,180,1,2,3\n80,-90,10,90,4,5,6\n' >degrees.seed
 printf '\x00NUM_POINTS 3\nVARS theta_i,phi_i,theta_s,phi_s,R,G,B\n0,0,0,0,1,2,3\n0,0,0,0,1,,3\n' >wrong-row.seed
+
+# Tables: the first byte chooses the columns, the delimiter and a
+# selection (table.cpp). One seed per layout, and rows that trip it.
+cd "$out/table"
+printf '\x00# scan\n30,-30,2\n10,20,1\n' >by-position.seed
+printf '\x01ti\tpi\tto\tpo\tf\n0.5\t0\t-0.25\t3\t1.5\n"0.1"\t6.5\t0.2\t0\t2\n' >by-name.seed
+printf '\x02# th td pd r g b\n0.1 0.2 1.5 1 2 3\n0.3 0.4 0 4 5 6\n' >rusin-rgb.seed
+printf '\x13ti;to;lambda;f\n0;10;633;0.5\n0;20;1;0.25\n5;-5;633;1\n' >lambda-select.seed
+printf '\x00ti,to,f\n0,10,1\n0,"1""0",x\n' >bad-row.seed

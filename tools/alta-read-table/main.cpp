@@ -115,8 +115,9 @@ void run(alta::cli::Tool& tool, const Options& o) {
                mapping);
   if (s.flipped)
     tool.verbose("read " + std::to_string(s.flipped) +
-                 " negative polar angles as the directions they mean: (-theta, phi) is (theta, "
-                 "phi + 180 deg)");
+                 (s.flipped == 1 ? " negative polar angle as the direction it means"
+                                 : " negative polar angles as the directions they mean") +
+                 ": (-theta, phi) is (theta, phi + 180 deg)");
   if (!s.wavelengths.empty())
     tool.verbose("wrote " + std::to_string(s.wavelengths.size()) + " datasets, one per wavelength");
 }

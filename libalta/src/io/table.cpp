@@ -315,6 +315,11 @@ class Datasets {
       return;
     }
     auto [it, fresh] = index_.try_emplace(lambda_nm, blocks_.size());
+    if (fresh && blocks_.size() == kMaxTableWavelengths) {
+      index_.erase(it);
+      throw DataError("more than " + std::to_string(kMaxTableWavelengths) +
+                      " wavelengths, a dataset each; is the lambda column the wavelength?");
+    }
     if (fresh) {
       blocks_.emplace_back(lambda_nm, stream::SampleBlock(header_.dim_in, header_.dim_out, false));
     }
@@ -642,7 +647,11 @@ TableReadSummary read_table(const std::string& path, stream::SampleSink& sink,
                         in_quotes(std::string(fields[static_cast<std::size_t>(r->lambda_column)])) +
                         " is not a positive wavelength");
     }
-    out->push(pos.data(), val.data(), lambda);
+    try {
+      out->push(pos.data(), val.data(), lambda);
+    } catch (const DataError& e) {
+      throw DataError(line_ref(in) + ": " + e.what());
+    }
   }
   if (summary.rows == 0)
     throw DataError(in.name() + (summary.header_row ? " has a header row but no rows"

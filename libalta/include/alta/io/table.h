@@ -46,6 +46,9 @@ namespace alta::io {
 // Angles of a direction need no more than 2 pi; beyond this, radians
 // are unlikely (the slack allows for rounding).
 inline constexpr double kTableRadiansLimit = 2 * 3.14159265358979323846 + 1e-3;
+// A dataset per wavelength costs more than a row: a lambda column of more
+// distinct values than this (not a spectrometer's) is refused.
+inline constexpr std::size_t kMaxTableWavelengths = 65536;
 inline constexpr std::size_t kMaxTableLineBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxTableHeaderBytes = std::size_t{1} << 20;
 

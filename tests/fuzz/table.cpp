@@ -1,0 +1,146 @@
+// Tables of measurements (alta::io::read_table), read from a file as
+// alta-read-table reads one. The first byte of an input chooses how the
+// reader is told to read it, the rest is the table:
+//
+//   byte % 4:  0 spherical by position: theta_i=1,theta_o=2,value=3,
+//              degrees; 1 by name with a header row: theta_i=ti,phi_i=pi,
+//              theta_o=to,phi_o=po,value=f, radians; 2 RUSIN_TH_TD_PD's
+//              coordinates and an rgb run value=4-6, radians; 3 a lambda
+//              column, theta_i=1,theta_o=2,lambda=3,value=4, degrees.
+//   byte / 4 % 4: the delimiter: guessed, comma, tab, blanks.
+//   byte / 16 % 2: with --select 3=1 (lambda=1 for layout 3).
+//
+// The reader promises finished datasets only, one (or, with a lambda
+// column, one per wavelength its summary lists, in that order, each
+// spectral at that wavelength); as many samples in all as the rows it
+// selected; finite numbers; non-negative polar angles in
+// SPHERICAL_TL_PL_TV_PV, its azimuths within [0, 2 pi] after a flip. What
+// it reads is written as an alta stream and as ALTA text and must read
+// back the same: comment lines become metadata, which carries any bytes.
+//
+// Seeds (corpus/table/): small tables of each layout.
+#include "alta/io/table.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "alta/error.h"
+#include "alta/io/alta_data_reader.h"
+#include "alta/io/alta_data_writer.h"
+#include "alta/stream/reader.h"
+#include "alta/stream/writer.h"
+#include "support.h"
+
+namespace {
+
+using alta::fuzz::fail;
+using alta::fuzz::same_doubles;
+using Dataset = alta::stream::SampleCollector::Dataset;
+
+void same_datasets(const std::vector<Dataset>& a, const std::vector<Dataset>& b,
+                   const std::string& how) {
+  if (a.size() != b.size()) fail(how + " reads back another number of datasets");
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!alta::fuzz::same_header(a[k].header, b[k].header)) fail(how + " reads back another header");
+    if (!same_doubles(a[k].samples.inputs(), b[k].samples.inputs()) ||
+        !same_doubles(a[k].samples.values(), b[k].samples.values()))
+      fail(how + " reads back other samples");
+  }
+}
+
+void through_a_stream(const std::vector<Dataset>& d) {
+  static alta::fuzz::MemoryFile copy("alta-fuzz-table-stream");
+  {
+    alta::stream::StreamWriter writer(copy.empty());
+    for (const auto& one : d) alta::stream::copy_dataset(one.header, one.samples, writer);
+    writer.close();
+  }
+  alta::stream::SampleCollector again;
+  try {
+    alta::stream::StreamReader reader(copy.path());
+    alta::stream::copy_datasets(reader, again);
+  } catch (const alta::Error& e) {
+    fail(std::string("a table's stream does not read back: ") + e.what());
+  }
+  same_datasets(d, again.datasets(), "a table's stream");
+}
+
+void through_alta_text(const Dataset& d) {
+  static alta::fuzz::MemoryFile copy("alta-fuzz-table-text");
+  {
+    alta::io::AltaTextWriter writer(copy.empty(), copy.path());
+    alta::stream::copy_dataset(d.header, d.samples, writer);
+  }
+  alta::stream::SampleCollector again;
+  try {
+    alta::io::read_alta_data(copy.path(), again);
+  } catch (const alta::Error& e) {
+    fail(std::string("a table written as ALTA text does not read back: ") + e.what());
+  }
+  same_datasets({d}, again.datasets(), "a table written as ALTA text");
+}
+
+alta::io::TableReadOptions options_of(std::uint8_t byte) {
+  alta::io::TableReadOptions o;
+  const int layout = byte % 4;
+  if (layout == 2) o.parametrization = alta::param::Parametrization::kRusinThTdPd;
+  static const char* const kColumns[] = {
+      "theta_i=1,theta_o=2,value=3", "theta_i=ti,phi_i=pi,theta_o=to,phi_o=po,value=f",
+      "theta_h=1,theta_d=2,phi_d=3,value=4-6", "theta_i=1,theta_o=2,lambda=3,value=4"};
+  alta::io::parse_table_columns(kColumns[layout], o);
+  o.angle_unit = layout == 0 || layout == 3 ? alta::io::AngleUnit::kDegrees
+                                            : alta::io::AngleUnit::kRadians;
+  if (layout == 2) o.kind = alta::param::OutputKind::kRgb;
+  static const char kDelimiters[] = {0, ',', '\t', ' '};
+  o.delimiter = kDelimiters[byte / 4 % 4];
+  if (byte / 16 % 2) o.select = {{layout == 3 ? "lambda" : "3", "1"}};
+  return o;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  static alta::fuzz::MemoryFile input("alta-fuzz-table");
+  const alta::io::TableReadOptions options = options_of(data[0]);
+  alta::stream::SampleCollector collected;
+  alta::fuzz::CheckingSink sink({.finite = true}, &collected);
+  alta::io::TableReadSummary s;
+  try {
+    s = alta::io::read_table(input.write(data + 1, size - 1), sink, options);
+  } catch (const alta::Error&) {
+    return 0;
+  }
+  alta::fuzz::keep(sink.checksum());
+  const auto& d = collected.datasets();
+  if (!sink.closed() || d.empty()) fail("a table read as no finished dataset");
+  if (options.lambda) {
+    if (d.size() != s.wavelengths.size()) fail("a table's datasets are not its wavelengths");
+    for (std::size_t k = 0; k < d.size(); ++k)
+      if (d[k].header.wavelengths != std::vector<double>{s.wavelengths[k]} ||
+          d[k].header.output_kind != alta::param::OutputKind::kSpectral)
+        fail("a wavelength's dataset is not spectral at that wavelength");
+  } else if (d.size() != 1) {
+    fail("a table without a lambda column read as several datasets");
+  }
+  std::size_t samples = 0;
+  for (const auto& one : d) {
+    samples += one.samples.size();
+    if (one.header.parametrization != options.parametrization)
+      fail("a table read in another parametrization than it was told");
+    if (options.parametrization != alta::param::Parametrization::kSphericalTlPlTvPv) continue;
+    const auto& in = one.samples.inputs();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      if (i % 2 == 0 && in[i] < 0) fail("a negative polar angle left as it was");
+      if (i % 2 == 1 && options.coordinates.size() == 2 && !(in[i] == 0 || in[i] == std::numbers::pi))
+        fail("an azimuth without a column other than 0 or pi");
+    }
+  }
+  if (samples != s.selected || samples != sink.samples() || s.selected > s.rows)
+    fail("a table's samples are not its selected rows");
+  through_a_stream(d);
+  for (const auto& one : d) through_alta_text(one);
+  return 0;
+}
