@@ -2,7 +2,6 @@
 // alta stream.
 #include "alta/cli/tool.h"
 #include "alta/io/astm.h"
-#include "alta/io/number_format.h"
 
 namespace {
 
@@ -28,10 +27,11 @@ void run(alta::cli::Tool& tool, const Options& o) {
   std::string values = std::to_string(s.values) + " " +
                        std::string(alta::param::name(s.output_kind)) + " value" +
                        (s.values == 1 ? "" : "s");
-  if (o.degrees && s.rows && s.largest_angle <= alta::io::kAstmRadiansLimit)
-    tool.warn("every angle is within 2 pi (the largest is " +
-              alta::io::format_double(s.largest_angle) +
-              "): the file may be in radians, which --degrees reads as degrees");
+  if (o.degrees && s.rows)
+    if (const auto doubt =
+            alta::io::angle_unit_doubt(s.largest_angle, alta::io::AngleUnit::kDegrees, "the file");
+        !doubt.empty())
+      tool.warn(doubt);
   tool.verbose("read " + std::to_string(s.rows) + (s.rows == 1 ? " row" : " rows") +
                (s.num_points ? " (NUM_POINTS " + std::to_string(*s.num_points) + ")" : "") +
                " of " + (s.three_angles ? "3 angles (phi_i = 0)" : "4 angles") + " in " +

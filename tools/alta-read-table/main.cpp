@@ -2,7 +2,6 @@
 // told which columns hold what, as an alta stream.
 #include "alta/cli/tool.h"
 #include "alta/error.h"
-#include "alta/io/number_format.h"
 #include "alta/io/table.h"
 
 namespace {
@@ -70,10 +69,9 @@ alta::io::TableReadOptions table_options(const Options& o) {
       throw UsageError("--select takes COLUMN=VALUE, not " + in_quotes(s));
     t.select.push_back({s.substr(0, eq), s.substr(eq + 1)});
   }
-  if (o.lambda_unit == "um" || o.lambda_unit == "µm")
-    t.lambda_to_nm = 1000;
-  else if (o.lambda_unit != "nm")
-    throw UsageError("--lambda-unit is nm or um, not " + in_quotes(o.lambda_unit));
+  const auto to_nm = alta::io::parse_wavelength_unit(o.lambda_unit);
+  if (!to_nm) throw UsageError("--lambda-unit is nm or um, not " + in_quotes(o.lambda_unit));
+  t.lambda_to_nm = *to_nm;
   if (!o.kind.empty()) {
     t.kind = alta::param::parse_output_kind(o.kind);
     if (!t.kind) throw UsageError("unknown --kind " + in_quotes(o.kind));
@@ -83,14 +81,12 @@ alta::io::TableReadOptions table_options(const Options& o) {
     if (!u) throw UsageError("unknown --units " + in_quotes(o.units));
     t.units = *u;
   }
-  static const std::pair<std::string_view, char> kDelimiters[] = {
-      {"comma", ','}, {",", ','}, {"tab", '\t'}, {"semicolon", ';'}, {";", ';'}, {"blank", ' '}};
   if (!o.delimiter.empty()) {
-    for (const auto& [name, c] : kDelimiters)
-      if (o.delimiter == name) t.delimiter = c;
-    if (!t.delimiter)
+    const auto d = alta::io::parse_table_delimiter(o.delimiter);
+    if (!d)
       throw UsageError("--delimiter is comma, tab, semicolon or blank, not " +
                        in_quotes(o.delimiter));
+    t.delimiter = *d;
   }
   t.comment = o.comment;
   return t;
@@ -99,20 +95,12 @@ alta::io::TableReadOptions table_options(const Options& o) {
 void run(alta::cli::Tool& tool, const Options& o) {
   const auto options = table_options(o);
   const auto s = alta::io::read_table(tool.input_path(), tool.output(), options);
-  const std::string largest = alta::io::format_double(s.largest_angle);
-  if (o.degrees && s.largest_angle <= alta::io::kTableRadiansLimit)
-    tool.warn("every angle is within 2 pi (the largest is " + largest +
-              "): the table may be in radians, which --degrees reads as degrees");
-  if (o.radians && s.largest_angle > alta::io::kTableRadiansLimit)
-    tool.warn("an angle is " + largest + ", beyond 2 pi: the table may be in degrees");
-  std::string mapping;
-  for (const auto& m : s.mapping) mapping += (mapping.empty() ? "" : ", ") + m;
-  tool.verbose("read " + std::to_string(s.rows) + " rows" +
-               (options.select.empty() ? "" : " (" + std::to_string(s.selected) + " selected)") +
-               (s.header_row ? " after a header row" : "") +
-               (s.names_from_comment ? ", columns named by the last comment line" : "") +
-               ", fields separated by " + alta::io::table_delimiter_name(s.delimiter) + ": " +
-               mapping);
+  if (options.angle_unit)
+    if (const auto doubt =
+            alta::io::angle_unit_doubt(s.largest_angle, *options.angle_unit, "the table");
+        !doubt.empty())
+      tool.warn(doubt);
+  tool.verbose(alta::io::describe(s));
   if (s.flipped)
     tool.verbose("read " + std::to_string(s.flipped) +
                  (s.flipped == 1 ? " negative polar angle as the direction it means"

@@ -332,7 +332,7 @@ void read_rows(InputFile& in, const ParsedHeader& p, AngleUnit unit, bool checke
                         in_quotes(std::string(text)) + " " + std::string(util::problem_of(f)));
       const Column& c = l.columns[n - 1];
       if (c.angle >= 0) {
-        if (checked_unit && std::abs(v) > kAstmRadiansLimit)
+        if (checked_unit && std::abs(v) > kRadiansLimit)
           throw DataError(line_ref(in) + ": " + field_ref(n - 1) + " is " + std::string(text) +
                           ", beyond 2 pi: the angles look like degrees (" + field("angle_unit") +
                           ")");

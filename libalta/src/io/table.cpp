@@ -47,6 +47,30 @@ std::string table_delimiter_name(char d) {
   }
 }
 
+std::string describe(const TableReadSummary& s) {
+  std::string mapping;
+  for (const auto& m : s.mapping) mapping += (mapping.empty() ? "" : ", ") + m;
+  return "read " + std::to_string(s.rows) + (s.rows == 1 ? " row" : " rows") +
+         (s.selected != s.rows ? " (" + std::to_string(s.selected) + " selected)" : "") +
+         (s.header_row ? " after a header row" : "") +
+         (s.names_from_comment ? ", columns named by the last comment line" : "") +
+         ", fields separated by " + table_delimiter_name(s.delimiter) + ": " + mapping;
+}
+
+std::optional<char> parse_table_delimiter(std::string_view name) {
+  static constexpr std::pair<std::string_view, char> kNames[] = {
+      {"comma", ','}, {"tab", '\t'}, {"semicolon", ';'}, {"blank", ' '}};
+  for (const auto& [n, c] : kNames)
+    if (n == name) return c;
+  return std::nullopt;
+}
+
+std::optional<double> parse_wavelength_unit(std::string_view name) {
+  if (name == "nm") return 1.0;
+  if (name == "um" || name == "\u00b5m") return 1000.0;
+  return std::nullopt;
+}
+
 namespace {
 
 char guess_delimiter(std::string_view line) {

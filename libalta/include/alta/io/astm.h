@@ -39,10 +39,6 @@ namespace alta::io {
 inline constexpr std::size_t kMaxAstmLineBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxAstmHeaderBytes = std::size_t{1} << 20;
 
-// Angles of a direction need no more than 2 pi; the slack allows for the
-// rounding of files that print them to a few decimals (Cornell's: six).
-inline constexpr double kAstmRadiansLimit = 2 * 3.14159265358979323846 + 1e-3;
-
 struct AstmReadOptions {
   // The unit of the file's angles. Without one: radians, and a file with
   // an angle beyond 2 pi, which radians of a direction never need, is

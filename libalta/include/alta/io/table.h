@@ -43,9 +43,6 @@
 
 namespace alta::io {
 
-// Angles of a direction need no more than 2 pi; beyond this, radians
-// are unlikely (the slack allows for rounding).
-inline constexpr double kTableRadiansLimit = 2 * 3.14159265358979323846 + 1e-3;
 // A dataset per wavelength costs more than a row: a lambda column of more
 // distinct values than this (not a spectrometer's) is refused.
 inline constexpr std::size_t kMaxTableWavelengths = 65536;
@@ -108,6 +105,15 @@ struct TableReadSummary {
 
 // "commas", "tabs", "semicolons", "blanks".
 std::string table_delimiter_name(char delimiter);
+// The delimiter a name stands for: comma, tab, semicolon, blank (runs of
+// blanks, ' '); nothing for another name.
+std::optional<char> parse_table_delimiter(std::string_view name);
+// The factor from a wavelength unit to nanometres: nm 1, um (or µm) 1000.
+std::optional<double> parse_wavelength_unit(std::string_view name);
+
+// What read_table read, in a line: the rows, the header row, the
+// separator, what each column was read as.
+std::string describe(const TableReadSummary& summary);
 
 // Reads a table (path "-" for stdin) into sink: one dataset, or one per
 // wavelength. Throws UsageError for options the table does not fit (a
