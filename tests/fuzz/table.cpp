@@ -43,7 +43,8 @@ void same_datasets(const std::vector<Dataset>& a, const std::vector<Dataset>& b,
                    const std::string& how) {
   if (a.size() != b.size()) fail(how + " reads back another number of datasets");
   for (std::size_t k = 0; k < a.size(); ++k) {
-    if (!alta::fuzz::same_header(a[k].header, b[k].header)) fail(how + " reads back another header");
+    if (!alta::fuzz::same_header(a[k].header, b[k].header))
+      fail(how + " reads back another header");
     if (!same_doubles(a[k].samples.inputs(), b[k].samples.inputs()) ||
         !same_doubles(a[k].samples.values(), b[k].samples.values()))
       fail(how + " reads back other samples");
@@ -90,8 +91,8 @@ alta::io::TableReadOptions options_of(std::uint8_t byte) {
       "theta_i=1,theta_o=2,value=3", "theta_i=ti,phi_i=pi,theta_o=to,phi_o=po,value=f",
       "theta_h=1,theta_d=2,phi_d=3,value=4-6", "theta_i=1,theta_o=2,lambda=3,value=4"};
   alta::io::parse_table_columns(kColumns[layout], o);
-  o.angle_unit = layout == 0 || layout == 3 ? alta::io::AngleUnit::kDegrees
-                                            : alta::io::AngleUnit::kRadians;
+  o.angle_unit =
+      layout == 0 || layout == 3 ? alta::io::AngleUnit::kDegrees : alta::io::AngleUnit::kRadians;
   if (layout == 2) o.kind = alta::param::OutputKind::kRgb;
   static const char kDelimiters[] = {0, ',', '\t', ' '};
   o.delimiter = kDelimiters[byte / 4 % 4];
@@ -134,11 +135,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto& in = one.samples.inputs();
     for (std::size_t i = 0; i < in.size(); ++i) {
       if (i % 2 == 0 && in[i] < 0) fail("a negative polar angle left as it was");
-      if (i % 2 == 1 && options.coordinates.size() == 2 && !(in[i] == 0 || in[i] == std::numbers::pi))
+      if (i % 2 == 1 && options.coordinates.size() == 2 &&
+          !(in[i] == 0 || in[i] == std::numbers::pi))
         fail("an azimuth without a column other than 0 or pi");
     }
   }
-  if (samples != s.selected || samples != sink.samples() || s.selected > s.rows)
+  // (The checking sink counts the samples of its last dataset only.)
+  if (samples != s.selected || sink.datasets() != static_cast<int>(d.size()) || s.selected > s.rows)
     fail("a table's samples are not its selected rows");
   through_a_stream(d);
   for (const auto& one : d) through_alta_text(one);
