@@ -160,6 +160,25 @@ expect_output() {
   fi
 }
 
+# expect_saying NAME SNIPPET LINE...: exit 0, and stderr holds every LINE
+# (each a whole line, as the tool prints a warning or a -v line).
+expect_saying() {
+  local name=$1 snippet=$2 line
+  shift 2
+  run "$snippet"
+  local problem=""
+  [ "$rc" -eq 0 ] || problem="exit status $rc (expected 0)"
+  for line in "$@"; do
+    [ -n "$problem" ] || grep -qxF -- "$line" "$T/err" || problem="stderr lacks the line '$line'"
+  done
+  if [ -z "$problem" ]; then
+    pass "$name"
+  else
+    fail "$name" "command: $snippet" "$problem; stderr:"
+    show_err
+  fi
+}
+
 # Frame boundaries of a stream: prints the end offset of every frame.
 cat >"$T/frames.py" <<'EOF'
 import struct, sys
@@ -553,20 +572,10 @@ expect_output "ASTM columns by name, CR LF lines" "0.87 0 0.57 0 3 2 1" \
   'alta-read-astm "$T/in/rgb.astm" | alta-write-text | grep -v "^#" | head -n 1'
 expect_output "--degrees converts the angles" "0.8726646259971648 0 0.5235987755982988 3.141592653589793" \
   'alta-read-astm --degrees "$T/in/degrees.astm" | alta-write-text | grep -v "^#" | cut -d" " -f1-4'
-run 'alta-read-astm --degrees "$T/in/small.astm" > /dev/null'
-if [ "$rc" -eq 0 ] && grep -q "^alta-read-astm: warning: every angle is within 2 pi (the largest is .*): the file may be in radians" "$T/err"; then
-  pass "--degrees on a file whose angles all look like radians warns"
-else
-  fail "--degrees on a file whose angles all look like radians warns" "exit status $rc, stderr:"
-  show_err
-fi
-run 'alta-read-astm --degrees "$T/in/degrees.astm" > /dev/null'
-if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ]; then
-  pass "--degrees on a file of degrees is silent"
-else
-  fail "--degrees on a file of degrees is silent" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "--degrees on a file whose angles all look like radians warns" \
+  'alta-read-astm --degrees "$T/in/small.astm" > /dev/null' \
+  "alta-read-astm: warning: every angle is within 2 pi (the largest is 0.87): the file may be in radians, which were read as degrees"
+expect_ok "--degrees on a file of degrees is silent" 'alta-read-astm --degrees "$T/in/degrees.astm" > /dev/null'
 run 'alta-read-astm -v "$T/in/small.astm" > /dev/null'
 if [ "$rc" -eq 0 ] &&
    grep -qxF "alta-read-astm: read 2 rows (NUM_POINTS 2) of 4 angles in radians and 2 spectral values" "$T/err"; then
@@ -618,14 +627,9 @@ wavelengths:     532" \
   "$TABLE"' --columns theta_i=1,theta_o=2,value=4,lambda=3 | alta-info | grep "^wavelengths:"'
 expect_output "--select keeps the rows of one wavelength" "samples:         1" \
   "$TABLE"' --columns theta_i=1,theta_o=2,value=4,lambda=3 --select lambda=532 | alta-info | grep "^samples:"'
-run "$TABLE"' -v --columns theta_i=ti,theta_o=to,value=f > /dev/null'
-if [ "$rc" -eq 0 ] && grep -qF "alta-read-table: read 2 rows after a header row, fields separated by commas: theta_l=1 (ti), theta_v=2 (to), value=4 (f)" "$T/err" &&
-   grep -qF "read 1 negative polar angle as the direction it means" "$T/err"; then
-  pass "alta-read-table -v says what it read"
-else
-  fail "alta-read-table -v says what it read" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "alta-read-table -v says what it read" "$TABLE"' -v --columns theta_i=ti,theta_o=to,value=f > /dev/null' \
+  "alta-read-table: read 2 rows after a header row, fields separated by commas: theta_l=1 (ti), theta_v=2 (to), value=4 (f)" \
+  "alta-read-table: read 1 negative polar angle as the direction it means: (-theta, phi) is (theta, phi + 180 deg)"
 expect_error "a table's angles need a unit" 64 alta-read-table "say degrees or radians (--degrees or --radians)" \
   'alta-read-table --columns theta_i=1,theta_o=2,value=4 "$T/in/lab.csv"'
 expect_error "a column the table does not have" 64 alta-read-table "theta_v is column 'tv', but the table has no such column; its columns are 'ti', 'to', 'lambda', 'f' (--columns)" \
@@ -646,13 +650,12 @@ expect_error "a stream where a table is expected" 65 alta-read-table "an alta st
   'alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3 < "$SMALL"'
 expect_error "an unknown --delimiter" 64 alta-read-table "--delimiter is comma, tab, semicolon or blank" \
   "$TABLE"' --columns theta_i=1,theta_o=2,value=4 --delimiter pipe'
-run 'printf "t,u,f\n0.1,0.2,1\n" | alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3 > /dev/null'
-if [ "$rc" -eq 0 ] && grep -q "^alta-read-table: warning: every angle is within 2 pi (the largest is 0.2): the table may be in radians" "$T/err"; then
-  pass "--degrees on a table whose angles look like radians warns"
-else
-  fail "--degrees on a table whose angles look like radians warns" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "--degrees on a table whose angles look like radians warns" \
+  'printf "t,u,f\n0.1,0.2,1\n" | alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3 > /dev/null' \
+  "alta-read-table: warning: every angle is within 2 pi (the largest is 0.2): the table may be in radians, which were read as degrees"
+expect_saying "--radians on a table with an angle beyond 2 pi warns" \
+  'printf "t,u,f\n0.1,30,1\n" | alta-read-table --radians --columns theta_i=1,theta_o=2,value=3 > /dev/null' \
+  "alta-read-table: warning: an angle is 30, beyond 2 pi: the table may be in degrees, which were read as radians"
 
 # --- OpenEXR images ---------------------------------------------------------
 

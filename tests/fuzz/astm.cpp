@@ -24,57 +24,12 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data_reader.h"
-#include "alta/io/alta_data_writer.h"
-#include "alta/stream/reader.h"
-#include "alta/stream/writer.h"
+#include "round_trip.h"
 #include "support.h"
 
 namespace {
 
 using alta::fuzz::fail;
-using alta::fuzz::same_doubles;
-using Dataset = alta::stream::SampleCollector::Dataset;
-
-void same_dataset(const Dataset& d, const Dataset& r, const std::string& how) {
-  if (!alta::fuzz::same_header(d.header, r.header)) fail(how + " reads back another header");
-  if (!same_doubles(d.samples.inputs(), r.samples.inputs()) ||
-      !same_doubles(d.samples.values(), r.samples.values()))
-    fail(how + " reads back other samples");
-}
-
-void through_a_stream(const Dataset& d) {
-  static alta::fuzz::MemoryFile copy("alta-fuzz-astm-stream");
-  {
-    alta::stream::StreamWriter writer(copy.empty());
-    alta::stream::copy_dataset(d.header, d.samples, writer);
-    writer.close();
-  }
-  alta::stream::SampleCollector again;
-  try {
-    alta::stream::StreamReader reader(copy.path());
-    alta::stream::copy_datasets(reader, again);
-  } catch (const alta::Error& e) {
-    fail(std::string("an ASTM file's stream does not read back: ") + e.what());
-  }
-  if (again.datasets().size() != 1) fail("an ASTM file's stream reads back other datasets");
-  same_dataset(d, again.datasets()[0], "an ASTM file's stream");
-}
-
-void through_alta_text(const Dataset& d) {
-  static alta::fuzz::MemoryFile copy("alta-fuzz-astm-text");
-  {
-    alta::io::AltaTextWriter writer(copy.empty(), copy.path());
-    alta::stream::copy_dataset(d.header, d.samples, writer);
-  }
-  alta::stream::SampleCollector again;
-  try {
-    alta::io::read_alta_data(copy.path(), again);
-  } catch (const alta::Error& e) {
-    fail(std::string("an ASTM file written as ALTA text does not read back: ") + e.what());
-  }
-  same_dataset(d, again.datasets().at(0), "an ASTM file written as ALTA text");
-}
 
 }  // namespace
 
@@ -95,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   alta::fuzz::keep(sink.checksum());
   if (collected.datasets().size() != 1 || !sink.closed())
     fail("an ASTM file read as other than one finished dataset");
-  const Dataset& d = collected.datasets()[0];
+  const alta::fuzz::Dataset& d = collected.datasets()[0];
   const alta::stream::Header& h = d.header;
   if (h.parametrization != alta::param::Parametrization::kSphericalTlPlTvPv || h.dim_in != 4)
     fail("an ASTM file read in another parametrization than SPHERICAL_TL_PL_TV_PV");
@@ -117,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!options.angle_unit && std::abs(in[i]) > 2 * std::numbers::pi + 1e-3)
       fail("an angle beyond 2 pi in a file of radians");
   }
-  through_a_stream(d);
-  through_alta_text(d);
+  alta::fuzz::check_through_a_stream({d}, "an ASTM file");
+  alta::fuzz::check_through_alta_text({d}, "an ASTM file");
   return 0;
 }

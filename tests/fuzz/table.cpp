@@ -27,61 +27,12 @@
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/alta_data_reader.h"
-#include "alta/io/alta_data_writer.h"
-#include "alta/stream/reader.h"
-#include "alta/stream/writer.h"
+#include "round_trip.h"
 #include "support.h"
 
 namespace {
 
 using alta::fuzz::fail;
-using alta::fuzz::same_doubles;
-using Dataset = alta::stream::SampleCollector::Dataset;
-
-void same_datasets(const std::vector<Dataset>& a, const std::vector<Dataset>& b,
-                   const std::string& how) {
-  if (a.size() != b.size()) fail(how + " reads back another number of datasets");
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (!alta::fuzz::same_header(a[k].header, b[k].header))
-      fail(how + " reads back another header");
-    if (!same_doubles(a[k].samples.inputs(), b[k].samples.inputs()) ||
-        !same_doubles(a[k].samples.values(), b[k].samples.values()))
-      fail(how + " reads back other samples");
-  }
-}
-
-void through_a_stream(const std::vector<Dataset>& d) {
-  static alta::fuzz::MemoryFile copy("alta-fuzz-table-stream");
-  {
-    alta::stream::StreamWriter writer(copy.empty());
-    for (const auto& one : d) alta::stream::copy_dataset(one.header, one.samples, writer);
-    writer.close();
-  }
-  alta::stream::SampleCollector again;
-  try {
-    alta::stream::StreamReader reader(copy.path());
-    alta::stream::copy_datasets(reader, again);
-  } catch (const alta::Error& e) {
-    fail(std::string("a table's stream does not read back: ") + e.what());
-  }
-  same_datasets(d, again.datasets(), "a table's stream");
-}
-
-void through_alta_text(const Dataset& d) {
-  static alta::fuzz::MemoryFile copy("alta-fuzz-table-text");
-  {
-    alta::io::AltaTextWriter writer(copy.empty(), copy.path());
-    alta::stream::copy_dataset(d.header, d.samples, writer);
-  }
-  alta::stream::SampleCollector again;
-  try {
-    alta::io::read_alta_data(copy.path(), again);
-  } catch (const alta::Error& e) {
-    fail(std::string("a table written as ALTA text does not read back: ") + e.what());
-  }
-  same_datasets({d}, again.datasets(), "a table written as ALTA text");
-}
 
 alta::io::TableReadOptions options_of(std::uint8_t byte) {
   alta::io::TableReadOptions o;
@@ -143,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // (The checking sink counts the samples of its last dataset only.)
   if (samples != s.selected || sink.datasets() != static_cast<int>(d.size()) || s.selected > s.rows)
     fail("a table's samples are not its selected rows");
-  through_a_stream(d);
-  for (const auto& one : d) through_alta_text(one);
+  alta::fuzz::check_through_a_stream(d, "a table");
+  alta::fuzz::check_through_alta_text(d, "a table");
   return 0;
 }
