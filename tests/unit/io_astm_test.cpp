@@ -77,8 +77,9 @@ TEST(Astm, ReadsCornellsSpectralLayout) {
                                                      0.427512, -0.261799}));
   EXPECT_EQ(d.samples.values(),
             (std::vector<double>{0.014369, 0.018226, 0.000008, 0.011407, 1e-3, 24.972427}));
-  // SAMPLE and ORIGIN first, then every header line before VARS as written.
-  ASSERT_EQ(h.metadata.size(), 7u);
+  // SAMPLE and ORIGIN first, then every header line before VARS as written
+  // but NUM_POINTS, which is checked (a count kept would go stale in a clip).
+  ASSERT_EQ(h.metadata.size(), 6u);
   EXPECT_EQ(h.metadata[0].key, "SAMPLE");
   EXPECT_EQ(h.metadata[0].value, "\"Blue Lucite\"");
   EXPECT_EQ(h.metadata[1].key, "ORIGIN");
@@ -89,8 +90,6 @@ TEST(Astm, ReadsCornellsSpectralLayout) {
   EXPECT_EQ(h.metadata[4].key, "SAMPLE_NAME");
   EXPECT_EQ(h.metadata[4].value, "Blue Lucite");
   EXPECT_EQ(h.metadata[5].key, "MEAS_DATE");
-  EXPECT_EQ(h.metadata[6].key, "NUM_POINTS");
-  EXPECT_EQ(h.metadata[6].value, "2");
   EXPECT_EQ(s.rows, 2u);
   EXPECT_EQ(s.num_points, 2u);
   EXPECT_EQ(s.values, 3);

@@ -262,6 +262,10 @@ void parse_header(InputFile& in, ParsedHeader& p) {
                         in_quotes(std::string(value)));
       p.num_points = n;
       p.num_points_line = in.line_number();
+      // Checked against the rows, and not kept: the stream counts its
+      // samples, and a count kept in the metadata would go stale at the
+      // first alta-clip.
+      continue;
     }
     if (util::iequals(key, "SAMPLE_NAME") && !p.sample_name && !value.empty())
       p.sample_name = std::string(value);

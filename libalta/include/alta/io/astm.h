@@ -17,7 +17,9 @@
 // Samples are SPHERICAL_TL_PL_TV_PV: (theta_i, phi_i, theta_s, phi_s), the
 // numbers of the file as they are (in radians; degrees are multiplied by
 // pi / 180). Header lines are kept, in order, as metadata, after SAMPLE
-// (from SAMPLE_NAME, or the file's name without its extension) and ORIGIN.
+// (from SAMPLE_NAME, or the file's name without its extension) and ORIGIN;
+// but NUM_POINTS, which is checked against the rows and not kept (the
+// stream counts its samples; a count kept would go stale in a clip).
 #pragma once
 
 #include <cstddef>
