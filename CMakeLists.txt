@@ -39,6 +39,10 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # coinor-libclp-dev likewise: CLP, the interval fitters' double-precision
 # QP and LP solver.
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+# FLANN is used through its headers, whose serialization code calls LZ4;
+# flann's CMake config names no link dependency for it, liblz4-dev's
+# pkg-config file does.
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 
 set(ALTA_WARNINGS -Wall -Wextra -Werror)
 # GCC 12 at -O3 reports overlapping or null memcpy arguments inside

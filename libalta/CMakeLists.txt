@@ -92,7 +92,8 @@ alta_module(io USES image stream param LINKS OpenEXR::OpenEXR PNG::PNG)
 alta_module(rational USES LINKS Eigen3::Eigen)
 alta_module(model USES io image stream param rational WIRE
             LINKS Eigen3::Eigen Ceres::ceres CapnProto::capnp CapnProto::capnp-json CapnProto::kj)
-alta_module(filter USES model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
+alta_module(filter USES model rational io image stream param
+            LINKS Eigen3::Eigen Ceres::ceres flann::flann_cpp)
 alta_module(export USES model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
 alta_module(stats USES filter model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
 alta_module(fit USES stats filter model rational io image stream param
@@ -157,5 +158,5 @@ target_include_directories(alta
 target_link_libraries(alta
   PUBLIC Eigen3::Eigen CLI11::CLI11 Ceres::ceres
   PRIVATE CapnProto::capnp CapnProto::capnp-json CapnProto::kj NLopt::nlopt PkgConfig::IPOPT
-          PkgConfig::CLP CGAL::CGAL OpenEXR::OpenEXR PNG::PNG)
+          PkgConfig::CLP CGAL::CGAL OpenEXR::OpenEXR PNG::PNG PkgConfig::LZ4)
 set_target_properties(alta PROPERTIES POSITION_INDEPENDENT_CODE ON)

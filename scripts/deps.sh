@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev coinor-libipopt-dev coinor-libclp-dev libcgal-dev libflann-dev
+  libeigen3-dev libceres-dev libnlopt-dev libnlopt-cxx-dev coinor-libipopt-dev coinor-libclp-dev libcgal-dev libflann-dev liblz4-dev
   libopenexr-dev libpng-dev libcapnp-dev capnproto libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 time hyperfine bsdutils groff-base man-db glslang-tools octave clang-format
