@@ -157,6 +157,74 @@ TEST(Interpolant, StaysWithinTheLipschitzBoundOfItsNeighbours) {
   }
 }
 
+// A bilinear function is reproduced exactly by bilinear interpolation, on
+// nodes in any spacing; a missing node leaves its cell to the others
+// (weights renormalized), and the nearest-node method takes the heaviest.
+TEST(Interpolant, InterpolatesAGridMultilinearly) {
+  const auto f = [](double x, double y) { return 1 + 2 * x + 3 * y + 4 * x * y; };
+  const std::vector<double> xs = {0, 0.1, 0.5, 2}, ys = {-1, 0, 3};
+  std::vector<double> in, values;
+  for (double x : xs)
+    for (double y : ys) {
+      in.insert(in.end(), {x, y});
+      values.push_back(f(x, y));
+    }
+  const auto h = header(Parametrization::kUnknownInput, 2, 1);
+  InterpolationOptions o;
+  o.method = InterpolationMethod::kMultilinear;
+  const Interpolant g(h, block(2, 1, in, values), o);
+  const std::vector<double> q = {0.05, -0.5, 0.3, 2.9, 1.7, 1, 2, 3};
+  const auto got = at(g, Parametrization::kUnknownInput, 2, q);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(got[i], f(q[2 * i], q[2 * i + 1]), 1e-13) << i;
+  // Without node (0.5, 0): the cell [0.1, 0.5] x [-1, 0] at (0.3, -0.5)
+  // weighs its three other corners 1/4 each, renormalized to 1/3.
+  std::vector<double> in3, values3;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (in[2 * i] == 0.5 && in[2 * i + 1] == 0) continue;
+    in3.insert(in3.end(), {in[2 * i], in[2 * i + 1]});
+    values3.push_back(values[i]);
+  }
+  const Interpolant holed(h, block(2, 1, in3, values3), o);
+  EXPECT_NEAR(at(holed, Parametrization::kUnknownInput, 2, {0.3, -0.5})[0],
+              (f(0.1, -1) + f(0.1, 0) + f(0.5, -1)) / 3, 1e-13);
+  o.method = InterpolationMethod::kNearestNode;
+  const Interpolant nearest(h, block(2, 1, in, values), o);
+  EXPECT_EQ(at(nearest, Parametrization::kUnknownInput, 2, {0.12, 2.5})[0], f(0.1, 3));
+  // Outside the grid: dropped by default.
+  std::vector<char> kept;
+  at(g, Parametrization::kUnknownInput, 2, {3, 0}, &kept);
+  EXPECT_EQ(kept, (std::vector<char>{0}));
+}
+
+// MERL's grid of phi_d covers half a turn, [0, pi) in steps of pi/180: a
+// position at phi_d + pi is the same configuration (light and view
+// exchanged) and gets the same value, and one between the last node and pi
+// interpolates between the last node and the first, a half turn on.
+TEST(Interpolant, WrapsAzimuthsAndPhiDsHalfTurn) {
+  std::vector<double> in, values;
+  const double step = std::numbers::pi / 180;
+  for (double th : {0.1, 0.2})
+    for (double td : {0.3, 0.4})
+      for (int k = 0; k < 180; ++k) {
+        in.insert(in.end(), {th, td, k * step});
+        values.push_back(std::cos(2 * k * step) + th + td);  // period pi in phi_d
+      }
+  const auto h = header(Parametrization::kRusinThTdPd, 3, 1);
+  InterpolationOptions o;
+  o.method = InterpolationMethod::kMultilinear;
+  const Interpolant g(h, block(3, 1, in, values), o);
+  const auto a = at(g, Parametrization::kRusinThTdPd, 3,
+                    {0.15, 0.35, 0.7, 0.15, 0.35, 0.7 + std::numbers::pi});
+  EXPECT_NEAR(a[0], a[1], 1e-12);
+  const double last = 179 * step, mid = last + step / 2;
+  const auto w = at(g, Parametrization::kRusinThTdPd, 3, {0.1, 0.3, mid});
+  EXPECT_NEAR(w[0], 0.5 * (std::cos(2 * last) + 0.4) + 0.5 * (1 + 0.4), 1e-12);
+  // Not a grid: two samples at one position.
+  in.insert(in.end(), {0.1, 0.3, 0});
+  values.push_back(1);
+  EXPECT_THROW(Interpolant(h, block(3, 1, in, values), o), DataError);
+}
+
 TEST(Interpolant, RefusesWhatItCannotDo) {
   const auto h = header(Parametrization::kUnknownInput, 1, 1);
   EXPECT_THROW(Interpolant(h, block(1, 1, {}, {}), {}), DataError);

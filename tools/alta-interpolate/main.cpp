@@ -9,13 +9,17 @@
 namespace {
 
 struct Options {
-  std::string source, distance_param, outside = "drop";
+  std::string source, method = "idw", distance_param, outside = "drop";
   int neighbours = 8;
   double power = 2;
 };
 
 alta::filter::InterpolationOptions interpolation_options(const Options& o) {
   alta::filter::InterpolationOptions i;
+  const auto method = alta::filter::parse_method(o.method);
+  if (!method)
+    throw alta::UsageError("--method is idw, linear or nearest, not " + alta::in_quotes(o.method));
+  i.method = *method;
   i.neighbours = o.neighbours;
   i.power = o.power;
   if (!o.distance_param.empty()) {
@@ -53,10 +57,13 @@ void run(alta::cli::Tool& tool, const Options& o) {
   alta::filter::InterpolatingFilter filter(interpolant, tool.output());
   if (alta::stream::copy_datasets(tool.input_stream(), filter) == 0)
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+  const std::string how =
+      o.method != "idw"
+          ? o.method + " on the source's grid"
+          : std::to_string(std::min<std::size_t>(options.neighbours, source.samples.size())) +
+                " neighbours, power " + alta::io::format_double(options.power);
   tool.verbose("interpolated " + std::to_string(filter.kept()) + " positions from " +
-               std::to_string(source.samples.size()) + " samples (" +
-               std::to_string(std::min<std::size_t>(options.neighbours, source.samples.size())) +
-               " neighbours, power " + alta::io::format_double(options.power) + "); " +
+               std::to_string(source.samples.size()) + " samples (" + how + "); " +
                std::to_string(filter.dropped()) + " outside the source's reach dropped");
 }
 
@@ -70,6 +77,11 @@ int main(int argc, char** argv) {
   app.add_option("source", o.source, "The measured dataset (an alta stream of one dataset)")
       ->required()
       ->type_name("FILE");
+  app.add_option("--method", o.method,
+                 "idw: the nearest samples weighted by inverse distance (default); linear: "
+                 "multilinear between the nodes of a grid (MERL's included); nearest: the "
+                 "nearest node")
+      ->type_name("idw|linear|nearest");
   app.add_option("-k,--neighbours", o.neighbours, "Samples each value is made of (default 8)")
       ->type_name("K");
   app.add_option("--power", o.power, "Power of the inverse distance weights (default 2)")
@@ -83,6 +95,7 @@ int main(int argc, char** argv) {
                  "drop (default), nearest (the nearest sample's value) or zero")
       ->type_name("drop|nearest|zero");
   tool.set_field_names({{"neighbours", "--neighbours"},
+                        {"method", "--method"},
                         {"power", "--power"},
                         {"distance_parametrization", "--distance-param"}});
   return tool.run(argc, argv, [&] { run(tool, o); });

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <flann/flann.hpp>
 #include <limits>
+#include <numbers>
 
 #include "alta/error.h"
 #include "alta/stream/sample_check.h"
@@ -29,12 +31,24 @@ std::string_view name(Outside o) {
   return "drop";
 }
 
+std::optional<InterpolationMethod> parse_method(std::string_view name) {
+  if (name == "idw") return InterpolationMethod::kInverseDistance;
+  if (name == "linear") return InterpolationMethod::kMultilinear;
+  if (name == "nearest") return InterpolationMethod::kNearestNode;
+  return std::nullopt;
+}
+
 void InterpolationOptions::validate() const {
   if (neighbours < 1 || neighbours > 1024)
     throw UsageError("the number of neighbours must be 1 to 1024, not " +
                      std::to_string(neighbours) + " (" + field("neighbours") + ")");
   if (!(power >= 0) || !std::isfinite(power) || power > 64)
     throw UsageError("the inverse distance power must be 0 to 64 (" + field("power") + ")");
+  if (distance_parametrization && method != InterpolationMethod::kInverseDistance)
+    throw UsageError(
+        "a grid interpolates in its own coordinates; distances are measured for "
+        "inverse distance weighting only (" +
+        field("distance_parametrization") + ")");
   if (distance_parametrization && !param::is_directional(*distance_parametrization))
     throw UsageError("distances are measured in a directional parametrization (" +
                      field("distance_parametrization") + ")");
@@ -43,6 +57,9 @@ void InterpolationOptions::validate() const {
 namespace {
 
 using param::Parametrization;
+
+// The grid methods' coordinates at most (a cell has 2^d corners).
+constexpr std::size_t kMaxGridDim = 8;
 
 // Coordinates of n positions of p (dim each) in the distance
 // parametrization q, into out; below[i] whether either direction of
@@ -84,6 +101,16 @@ struct Interpolant::Impl {
   std::vector<double> lo, hi;  // the box the points span
   bool holds_below = false;    // samples below the horizon: positions there are data too
   std::unique_ptr<flann::Index<flann::L2<double>>> index;
+  // The grid methods: per coordinate its nodes, ascending, and its period
+  // (0: none); per node the sample there, or -1.
+  InterpolationMethod method = InterpolationMethod::kInverseDistance;
+  std::vector<std::vector<double>> axes;
+  std::vector<double> periods;
+  std::vector<std::int64_t> node_sample;
+
+  void build_grid(std::size_t n);
+  // One position's values (true) or none: outside the grid (false).
+  bool grid_value(double* x, double* out) const;
   int k = 1;
   double power = 2;
   Outside outside = Outside::kDrop;
@@ -118,12 +145,138 @@ Interpolant::Interpolant(const stream::Header& h, const stream::SampleBlock& sou
       m.lo[static_cast<std::size_t>(c)] = std::min(m.lo[static_cast<std::size_t>(c)], x);
       m.hi[static_cast<std::size_t>(c)] = std::max(m.hi[static_cast<std::size_t>(c)], x);
     }
+  m.method = o.method;
+  if (m.method != InterpolationMethod::kInverseDistance) {
+    m.build_grid(source.size());
+    return;
+  }
   // An exact tree (no randomised trees, no approximate search), so that
   // every run finds the same neighbours.
   flann::Matrix<double> data(m.points.data(), source.size(), static_cast<std::size_t>(m.dim));
   m.index =
       std::make_unique<flann::Index<flann::L2<double>>>(data, flann::KDTreeSingleIndexParams(12));
   m.index->buildIndex();
+}
+
+void Interpolant::Impl::build_grid(std::size_t n) {
+  const auto d = static_cast<std::size_t>(dim);
+  if (d > kMaxGridDim)
+    throw DataError("a grid of " + std::to_string(d) + " coordinates; the grid methods take " +
+                    std::to_string(kMaxGridDim) + " at most");
+  const auto coords = param::coordinates(header.parametrization);
+  axes.assign(d, {});
+  periods.assign(d, 0);
+  std::size_t nodes = 1;
+  for (std::size_t c = 0; c < d; ++c) {
+    auto& a = axes[c];
+    for (std::size_t i = 0; i < n; ++i) a.push_back(points[i * d + c]);
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    if (c < coords.size() && coords[c].kind == param::CoordinateKind::kAzimuth) {
+      const double span = a.back() - a.front();
+      // phi_d and phi_d + pi are one configuration, light and view
+      // exchanged: a grid of half a turn (MERL's) stands for both.
+      periods[c] = coords[c].name == "phi_d" && span < std::numbers::pi ? std::numbers::pi
+                                                                        : 2 * std::numbers::pi;
+    }
+    nodes *= a.size();
+    if (nodes > (std::size_t{64} << 20) || nodes > 8 * n)
+      throw DataError("the source's samples are not on a grid: its coordinates take " +
+                      std::string(nodes > (std::size_t{64} << 20) ? "too many" : "so many") +
+                      " distinct values that the nodes would outnumber the samples more than 8 "
+                      "to 1; use inverse distance weighting");
+  }
+  node_sample.assign(nodes, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t node = 0;
+    for (std::size_t c = 0; c < d; ++c) {
+      const auto& a = axes[c];
+      const auto k = static_cast<std::size_t>(
+          std::lower_bound(a.begin(), a.end(), points[i * d + c]) - a.begin());
+      node = node * a.size() + k;
+    }
+    if (node_sample[node] >= 0)
+      throw DataError("samples " + std::to_string(node_sample[node] + 1) + " and " +
+                      std::to_string(i + 1) +
+                      " of the source are at one position: not a grid; use inverse distance "
+                      "weighting, which takes their mean");
+    node_sample[node] = static_cast<std::int64_t>(i);
+  }
+}
+
+bool Interpolant::Impl::grid_value(double* x, double* out) const {
+  const auto d = static_cast<std::size_t>(dim);
+  const auto channels_n = static_cast<std::size_t>(channels);
+  // Per coordinate: the cell's two nodes and the weight of the second.
+  std::size_t lower[kMaxGridDim], upper[kMaxGridDim];
+  double t[kMaxGridDim];
+  for (std::size_t c = 0; c < d; ++c) {
+    const auto& a = axes[c];
+    double v = x[c];
+    const double slack = 1e-12 * std::max(a.back() - a.front(), 1.0);
+    if (periods[c] > 0) {
+      v = a.front() + std::fmod(std::fmod(v - a.front(), periods[c]) + periods[c], periods[c]);
+      const double wrap = a.front() + periods[c];  // the first node, a period on
+      if (v > a.back() + slack && a.size() > 1) {
+        // Past the last node: the cell from it to the first node a period
+        // on, when the grid spans the whole period (its nodes no farther
+        // apart there than elsewhere).
+        double widest = 0;
+        for (std::size_t k = 1; k < a.size(); ++k) widest = std::max(widest, a[k] - a[k - 1]);
+        if (wrap - a.back() > widest * (1 + 1e-9)) return false;
+        lower[c] = a.size() - 1;
+        upper[c] = 0;
+        t[c] = (v - a.back()) / (wrap - a.back());
+        continue;
+      }
+    }
+    if (v < a.front() - slack || v > a.back() + slack) return false;
+    v = std::clamp(v, a.front(), a.back());
+    if (a.size() == 1) {
+      lower[c] = upper[c] = 0;
+      t[c] = 0;
+      continue;
+    }
+    auto k = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), v) - a.begin());
+    k = std::clamp<std::size_t>(k, 1, a.size() - 1) - 1;
+    lower[c] = k;
+    upper[c] = k + 1;
+    t[c] = (v - a[k]) / (a[k + 1] - a[k]);
+  }
+  std::fill(out, out + channels_n, 0.0);
+  double total = 0, best = -1;
+  std::int64_t nearest = -1;
+  for (std::size_t corner = 0; corner < (std::size_t{1} << d); ++corner) {
+    std::size_t node = 0;
+    double w = 1;
+    bool exists = true;
+    for (std::size_t c = 0; c < d; ++c) {
+      const bool up = (corner >> c) & 1;
+      if (up && axes[c].size() == 1) {
+        exists = false;
+        break;
+      }
+      node = node * axes[c].size() + (up ? upper[c] : lower[c]);
+      w *= up ? t[c] : 1 - t[c];
+    }
+    if (!exists) continue;
+    const std::int64_t s = node_sample[node];
+    if (s < 0 || w <= 0) continue;
+    if (w > best) {
+      best = w;
+      nearest = s;
+    }
+    total += w;
+    for (std::size_t c = 0; c < channels_n; ++c)
+      out[c] += w * values[static_cast<std::size_t>(s) * channels_n + c];
+  }
+  if (nearest < 0) return false;  // every corner of the cell is missing
+  if (method == InterpolationMethod::kNearestNode) {
+    std::copy_n(values.data() + static_cast<std::size_t>(nearest) * channels_n, channels_n, out);
+    return true;
+  }
+  for (std::size_t c = 0; c < channels_n; ++c) out[c] /= total;
+  return true;
 }
 
 Interpolant::~Interpolant() = default;
@@ -144,6 +297,26 @@ void Interpolant::evaluate(Parametrization p, int dim, const double* positions, 
   const auto channels = static_cast<std::size_t>(m.channels);
   std::fill(values, values + n * channels, 0.0);
   if (n == 0) return;
+  if (m.method != InterpolationMethod::kInverseDistance) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double* out = values + i * channels;
+      if (!(below[i] && !m.holds_below) &&
+          m.grid_value(q.data() + i * static_cast<std::size_t>(m.dim), out))
+        continue;
+      std::fill(out, out + channels, 0.0);
+      if (m.outside == Outside::kDrop) kept[i] = 0;
+      // Nearest: the node nearest within the grid's range, the position
+      // brought there coordinate by coordinate.
+      if (m.outside == Outside::kNearest) {
+        std::vector<double> x(q.begin() + static_cast<std::ptrdiff_t>(i) * m.dim,
+                              q.begin() + static_cast<std::ptrdiff_t>(i + 1) * m.dim);
+        for (std::size_t c = 0; c < x.size(); ++c)
+          x[c] = std::clamp(x[c], m.axes[c].front(), m.axes[c].back());
+        if (!m.grid_value(x.data(), out)) std::fill(out, out + channels, 0.0);
+      }
+    }
+    return;
+  }
   const auto k = static_cast<std::size_t>(m.k);
   std::vector<std::size_t> indices(n * k);
   std::vector<double> distances(n * k);  // squared

@@ -1,6 +1,16 @@
-// Values of a measured dataset at other positions (ALTA's
-// data_interpolant_flann): the k nearest samples, weighted by inverse
-// distance.
+// Values of a measured dataset at other positions: the k nearest samples
+// weighted by inverse distance (ALTA's data_interpolant_flann), or, when
+// the samples lie on a grid, multilinear interpolation between its nodes or
+// the nearest node.
+//
+// A grid is rectilinear in the source's own coordinates: one axis per
+// coordinate, the distinct values the samples take there, in any spacing
+// (MERL's square-root theta_h bins are nodes like any other), every sample
+// on its own node; nodes may be missing (MERL's cells below the horizon),
+// and a cell's missing corners are left out of its weights. A position is
+// first brought into the grid's range: an azimuth by whole turns, and
+// phi_d, where the grid spans half a turn or less (MERL's [0, pi)), by half
+// turns, the same configuration with light and view exchanged.
 //
 // Distances are Euclidean in the coordinates of one parametrization, the
 // source's own by default or any directional one (CARTESIAN measures them
@@ -34,10 +44,15 @@ enum class Outside { kDrop, kNearest, kZero };
 std::optional<Outside> parse_outside(std::string_view name);  // drop, nearest, zero
 std::string_view name(Outside o);
 
+enum class InterpolationMethod { kInverseDistance, kMultilinear, kNearestNode };
+std::optional<InterpolationMethod> parse_method(std::string_view name);  // idw, linear, nearest
+
 struct InterpolationOptions {
+  InterpolationMethod method = InterpolationMethod::kInverseDistance;
   int neighbours = 8;  // k; fewer when the source has fewer samples
   double power = 2;    // of the inverse distance weights
-  // Where distances are measured; the source's parametrization if none.
+  // Where distances are measured (inverse distance only); the source's
+  // parametrization if none.
   std::optional<param::Parametrization> distance_parametrization;
   Outside outside = Outside::kDrop;
 
@@ -49,8 +64,10 @@ struct InterpolationOptions {
 class Interpolant {
  public:
   // Copies what it needs of the source dataset. Throws DataError for an
-  // empty source, or one whose parametrization cannot be converted to the
-  // distance parametrization.
+  // empty source, one whose parametrization cannot be converted to the
+  // distance parametrization, or, for the grid methods, one whose samples
+  // are not on a grid (two on one node, or more than 64 million nodes or
+  // eight per sample).
   Interpolant(const stream::Header& source_header, const stream::SampleBlock& source,
               const InterpolationOptions& options);
   ~Interpolant();
