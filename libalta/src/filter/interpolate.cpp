@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "alta/error.h"
+#include "alta/filter/rectilinear_grid.h"
 #include "alta/stream/sample_check.h"
 
 namespace alta::filter {
@@ -163,44 +164,22 @@ void Interpolant::Impl::build_grid(std::size_t n) {
   if (d > kMaxGridDim)
     throw DataError("a grid of " + std::to_string(d) + " coordinates; the grid methods take " +
                     std::to_string(kMaxGridDim) + " at most");
+  std::string why;
+  auto grid = find_rectilinear_grid(points.data(), n, dim, 8, &why);
+  if (!grid)
+    throw DataError("the source's samples are not on a grid: " + why +
+                    "; use inverse distance weighting");
+  axes = std::move(grid->axes);
+  node_sample = std::move(grid->node_sample);
   const auto coords = param::coordinates(header.parametrization);
-  axes.assign(d, {});
   periods.assign(d, 0);
-  std::size_t nodes = 1;
-  for (std::size_t c = 0; c < d; ++c) {
-    auto& a = axes[c];
-    for (std::size_t i = 0; i < n; ++i) a.push_back(points[i * d + c]);
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-    if (c < coords.size() && coords[c].kind == param::CoordinateKind::kAzimuth) {
-      const double span = a.back() - a.front();
-      // phi_d and phi_d + pi are one configuration, light and view
-      // exchanged: a grid of half a turn (MERL's) stands for both.
-      periods[c] = coords[c].name == "phi_d" && span < std::numbers::pi ? std::numbers::pi
-                                                                        : 2 * std::numbers::pi;
-    }
-    nodes *= a.size();
-    if (nodes > (std::size_t{64} << 20) || nodes > 8 * n)
-      throw DataError("the source's samples are not on a grid: its coordinates take " +
-                      std::string(nodes > (std::size_t{64} << 20) ? "too many" : "so many") +
-                      " distinct values that the nodes would outnumber the samples more than 8 "
-                      "to 1; use inverse distance weighting");
-  }
-  node_sample.assign(nodes, -1);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t node = 0;
-    for (std::size_t c = 0; c < d; ++c) {
-      const auto& a = axes[c];
-      const auto k = static_cast<std::size_t>(
-          std::lower_bound(a.begin(), a.end(), points[i * d + c]) - a.begin());
-      node = node * a.size() + k;
-    }
-    if (node_sample[node] >= 0)
-      throw DataError("samples " + std::to_string(node_sample[node] + 1) + " and " +
-                      std::to_string(i + 1) +
-                      " of the source are at one position: not a grid; use inverse distance "
-                      "weighting, which takes their mean");
-    node_sample[node] = static_cast<std::int64_t>(i);
+  for (std::size_t c = 0; c < d && c < coords.size(); ++c) {
+    if (coords[c].kind != param::CoordinateKind::kAzimuth) continue;
+    // phi_d and phi_d + pi are one configuration, light and view exchanged:
+    // a grid of half a turn (MERL's) stands for both.
+    const double span = axes[c].back() - axes[c].front();
+    periods[c] = coords[c].name == "phi_d" && span < std::numbers::pi ? std::numbers::pi
+                                                                      : 2 * std::numbers::pi;
   }
 }
 

@@ -1,0 +1,399 @@
+#include "alta/stats/moments.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "alta/error.h"
+#include "alta/filter/rectilinear_grid.h"
+#include "alta/io/image_layout.h"
+#include "alta/io/number_format.h"
+
+namespace alta::stats {
+
+void MomentOptions::validate(int dim_in) const {
+  if (max_order < 1 || max_order > 4)
+    throw UsageError("moments are of order 1 to 4, not " + std::to_string(max_order) + " (" +
+                     field("max_order") + ")");
+  if (resolution < 2 || resolution > 4096)
+    throw UsageError("the grid for scattered data has 2 to 4096 points per coordinate (" +
+                     field("resolution") + ")");
+  for (std::size_t k = 0; k < dims.size(); ++k) {
+    if (dims[k] < 0 || dims[k] >= dim_in)
+      throw UsageError("the data has " + std::to_string(dim_in) + " coordinates; there is no " +
+                       "coordinate " + std::to_string(dims[k]) + " (" + field("dims") + ")");
+    for (std::size_t j = 0; j < k; ++j)
+      if (dims[j] == dims[k])
+        throw UsageError("coordinate " + std::to_string(dims[k]) + " is chosen twice (" +
+                         field("dims") + ")");
+  }
+  interpolation.validate();
+}
+
+double joint_cumulant(const std::vector<int>& c,
+                      const std::function<double(const std::vector<int>&)>& raw) {
+  const std::size_t n = c.size();
+  if (n == 0 || n > 4)
+    throw Error(ExitCode::kInternal, "joint_cumulant of " + std::to_string(n) + " terms");
+  // Every partition of {0, ..., n-1}, as a block label per element in
+  // restricted growth form (label[i] <= 1 + max of the labels before).
+  double total = 0;
+  std::vector<int> label(n, 0);
+  for (;;) {
+    const int blocks = 1 + *std::max_element(label.begin(), label.end());
+    double product = 1;
+    for (int b = 0; b < blocks; ++b) {
+      std::vector<int> members;
+      for (std::size_t i = 0; i < n; ++i)
+        if (label[i] == b) members.push_back(c[i]);
+      product *= raw(members);
+    }
+    double factorial = 1;
+    for (int k = 2; k < blocks; ++k) factorial *= k;
+    total += (blocks % 2 ? 1 : -1) * factorial * product;
+    // The next restricted growth string.
+    std::size_t i = n - 1;
+    for (; i > 0; --i) {
+      const int most = *std::max_element(label.begin(), label.begin() + static_cast<long>(i));
+      if (label[i] <= most) {
+        ++label[i];
+        std::fill(label.begin() + static_cast<long>(i) + 1, label.end(), 0);
+        break;
+      }
+    }
+    if (i == 0) break;
+  }
+  return total;
+}
+
+namespace {
+
+// Every multi-index over m coordinates of total order 1 to max, by order,
+// then with the earlier coordinates' exponents first (xx, xy, yy).
+std::vector<std::vector<int>> multi_indices(int m, int max) {
+  std::vector<std::vector<int>> out;
+  for (int order = 1; order <= max; ++order) {
+    std::vector<int> e(static_cast<std::size_t>(m), 0);
+    std::function<void(int, int)> fill = [&](int at, int left) {
+      if (at == m - 1) {
+        e[static_cast<std::size_t>(at)] = left;
+        out.push_back(e);
+        return;
+      }
+      for (int k = left; k >= 0; --k) {
+        e[static_cast<std::size_t>(at)] = k;
+        fill(at + 1, left - k);
+      }
+    };
+    fill(0, order);
+  }
+  return out;
+}
+
+// The trapezoid weights of nodes a (ascending): half the distance between
+// a node's neighbours, half a cell at either end; 1 for a single node.
+std::vector<double> trapezoid(const std::vector<double>& a) {
+  std::vector<double> w(a.size(), 1.0);
+  if (a.size() < 2) return w;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double left = k ? a[k] - a[k - 1] : 0, right = k + 1 < a.size() ? a[k + 1] - a[k] : 0;
+    w[k] = 0.5 * (left + right);
+  }
+  return w;
+}
+
+// What the quadrature accumulates: per channel the integral of f and of f
+// times every monomial of the chosen coordinates up to the order.
+class Accumulator {
+ public:
+  Accumulator(const std::vector<int>& dims, const std::vector<std::vector<int>>& indices,
+              int channels)
+      : dims_(dims),
+        indices_(indices),
+        channels_(static_cast<std::size_t>(channels)),
+        mu0_(channels_, 0.0),
+        sums_(indices.size() * channels_, 0.0) {}
+
+  // One node: its coordinates, its weight, its values.
+  void add(const double* x, double weight, const double* values) {
+    std::vector<double> powers(dims_.size() * 5, 1.0);
+    for (std::size_t k = 0; k < dims_.size(); ++k)
+      for (int e = 1; e <= 4; ++e)
+        powers[k * 5 + static_cast<std::size_t>(e)] =
+            powers[k * 5 + static_cast<std::size_t>(e) - 1] * x[dims_[k]];
+    for (std::size_t c = 0; c < channels_; ++c) mu0_[c] += weight * values[c];
+    for (std::size_t m = 0; m < indices_.size(); ++m) {
+      double monomial = weight;
+      for (std::size_t k = 0; k < dims_.size(); ++k)
+        monomial *= powers[k * 5 + static_cast<std::size_t>(indices_[m][k])];
+      for (std::size_t c = 0; c < channels_; ++c) sums_[m * channels_ + c] += monomial * values[c];
+    }
+  }
+
+  void finish(Moments& out) const {
+    out.mu0 = mu0_;
+    out.mu.assign(indices_.size(), std::vector<double>(channels_));
+    out.kappa.assign(indices_.size(), std::vector<double>(channels_));
+    for (std::size_t c = 0; c < channels_; ++c) {
+      if (!(mu0_[c] != 0) || !std::isfinite(mu0_[c]))
+        throw DataError("the integral of channel " + std::to_string(c) + " is " +
+                        io::format_double(mu0_[c]) + ": nothing to normalize the moments by");
+      for (std::size_t m = 0; m < indices_.size(); ++m)
+        out.mu[m][c] = sums_[m * channels_ + c] / mu0_[c];
+    }
+    std::map<std::vector<int>, std::size_t> where;
+    for (std::size_t m = 0; m < indices_.size(); ++m) where[indices_[m]] = m;
+    for (std::size_t m = 0; m < indices_.size(); ++m) {
+      std::vector<int> list;  // the multi-index as a list of coordinates
+      for (std::size_t k = 0; k < dims_.size(); ++k)
+        for (int e = 0; e < indices_[m][k]; ++e) list.push_back(static_cast<int>(k));
+      for (std::size_t c = 0; c < channels_; ++c)
+        out.kappa[m][c] = joint_cumulant(list, [&](const std::vector<int>& members) {
+          std::vector<int> e(dims_.size(), 0);
+          for (int k : members) ++e[static_cast<std::size_t>(k)];
+          return out.mu[where.at(e)][c];
+        });
+    }
+  }
+
+ private:
+  std::vector<int> dims_;
+  std::vector<std::vector<int>> indices_;
+  std::size_t channels_;
+  std::vector<double> mu0_, sums_;
+};
+
+// Visits every node of a grid of axes (row-major, the last coordinate
+// fastest) with its coordinates and index.
+template <typename F>
+void for_each_node(const std::vector<std::vector<double>>& axes, F&& f) {
+  const std::size_t d = axes.size();
+  std::vector<std::size_t> k(d, 0);
+  std::vector<double> x(d);
+  std::size_t node = 0;
+  for (;;) {
+    for (std::size_t c = 0; c < d; ++c) x[c] = axes[c][k[c]];
+    f(x.data(), k, node);
+    ++node;
+    std::size_t c = d;
+    while (c > 0) {
+      --c;
+      if (++k[c] < axes[c].size()) break;
+      k[c] = 0;
+      if (c == 0) return;
+    }
+    if (d == 0) return;
+  }
+}
+
+}  // namespace
+
+Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
+                const MomentOptions& o) {
+  o.validate(h.dim_in);
+  if (samples.size() == 0) throw DataError("the dataset holds no samples: no moments");
+  Moments out;
+  out.dims = o.dims;
+  if (out.dims.empty())
+    for (int c = 0; c < h.dim_in; ++c) out.dims.push_back(c);
+  const auto coords = param::coordinates(h.parametrization);
+  for (int d : out.dims)
+    out.dim_names.push_back(static_cast<std::size_t>(d) < coords.size()
+                                ? std::string(coords[static_cast<std::size_t>(d)].name)
+                                : "x" + std::to_string(d));
+  out.indices = multi_indices(static_cast<int>(out.dims.size()), o.max_order);
+  const std::size_t d = static_cast<std::size_t>(h.dim_in);
+  const auto channels = static_cast<std::size_t>(h.dim_out);
+  Accumulator acc(out.dims, out.indices, h.dim_out);
+  std::string why;
+  const auto grid =
+      filter::find_rectilinear_grid(samples.inputs().data(), samples.size(), h.dim_in, 8, &why);
+  const auto& values = samples.values();
+
+  if (o.alta) {
+    if (param::dimension(h.parametrization) != 2 || !grid)
+      throw DataError(
+          "ALTA's data2moments integrates a slice: data of a 2-D parametrization on a grid (" +
+          (grid ? "this is " + std::string(param::name(h.parametrization)) : why) + ")");
+    const auto box = io::default_image_layout(h.parametrization, 1, 1);
+    std::vector<double> lowest(channels);
+    for (std::size_t c = 0; c < channels; ++c) {
+      lowest[c] = values[c];
+      for (std::size_t i = 0; i < samples.size(); ++i)
+        lowest[c] = std::min(lowest[c], values[i * channels + c]);
+    }
+    constexpr int kN = 100;
+    const double dt = (box.max[0] - box.min[0]) * (box.max[1] - box.min[1]) / (kN * kN);
+    std::vector<double> y(channels);
+    for (int a = 0; a < kN; ++a)
+      for (int b = 0; b < kN; ++b) {
+        const double x[2] = {box.min[0] + (box.max[0] - box.min[0]) * a / kN,
+                             box.min[1] + (box.max[1] - box.min[1]) * b / kN};
+        // The node whose cell holds x, a tie going to the upper node: ALTA's
+        // floor() of the pixel index.
+        std::size_t node = 0;
+        for (std::size_t c = 0; c < 2; ++c) {
+          const auto& ax = grid->axes[c];
+          std::size_t k = 0;
+          while (k + 1 < ax.size() && x[c] >= 0.5 * (ax[k] + ax[k + 1])) ++k;
+          node = node * ax.size() + k;
+        }
+        const std::int64_t s = grid->node_sample[node];
+        for (std::size_t c = 0; c < channels; ++c)
+          y[c] = (s < 0 ? 0 : values[static_cast<std::size_t>(s) * channels + c]) - lowest[c];
+        acc.add(x, dt, y.data());
+      }
+    out.nodes = kN * kN;
+    out.rule = "ALTA's data2moments: a left Riemann sum of 100 x 100 points over the box of " +
+               std::string(param::name(h.parametrization)) +
+               "'s images, the nearest sample's value less the data's smallest";
+    acc.finish(out);
+    return out;
+  }
+
+  if (grid) {
+    std::vector<std::vector<double>> weights;
+    for (const auto& a : grid->axes) weights.push_back(trapezoid(a));
+    const std::vector<double> zero(channels, 0.0);
+    for_each_node(grid->axes,
+                  [&](const double* x, const std::vector<std::size_t>& k, std::size_t node) {
+                    const std::int64_t s = grid->node_sample[node];
+                    if (s < 0) return;  // a missing node counts as zero
+                    double w = 1;
+                    for (std::size_t c = 0; c < d; ++c) w *= weights[c][k[c]];
+                    acc.add(x, w, values.data() + static_cast<std::size_t>(s) * channels);
+                  });
+    out.nodes = grid->nodes();
+    std::string shape;
+    for (const auto& a : grid->axes)
+      shape += (shape.empty() ? "" : " x ") + std::to_string(a.size());
+    out.rule = "the trapezoid rule over the data's " + shape + " grid";
+    acc.finish(out);
+    return out;
+  }
+
+  // Scattered: interpolated onto a regular grid over the samples' box.
+  std::vector<std::vector<double>> axes(d);
+  for (std::size_t c = 0; c < d; ++c) {
+    double lo = samples.inputs()[c], hi = lo;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      lo = std::min(lo, samples.inputs()[i * d + c]);
+      hi = std::max(hi, samples.inputs()[i * d + c]);
+    }
+    const int n = hi > lo ? o.resolution : 1;
+    for (int k = 0; k < n; ++k) axes[c].push_back(n == 1 ? lo : lo + (hi - lo) * k / (n - 1));
+  }
+  std::size_t nodes = 1;
+  for (const auto& a : axes) {
+    nodes *= a.size();
+    if (nodes > (std::size_t{64} << 20))
+      throw UsageError("a grid of " + std::to_string(o.resolution) + " points per coordinate in " +
+                       std::to_string(d) + " coordinates has more than 64 million nodes (" +
+                       field("resolution") + ")");
+  }
+  filter::InterpolationOptions io_options = o.interpolation;
+  io_options.method = filter::InterpolationMethod::kInverseDistance;
+  io_options.outside = filter::Outside::kZero;
+  const filter::Interpolant f(h, samples, io_options);
+  std::vector<std::vector<double>> weights;
+  for (const auto& a : axes) weights.push_back(trapezoid(a));
+  // In blocks, so that a grid of millions of nodes costs one block of them.
+  constexpr std::size_t kBlock = 65536;
+  std::vector<double> xs, ws, ys;
+  std::vector<char> kept;
+  const auto flush = [&] {
+    const std::size_t n = ws.size();
+    ys.resize(n * channels);
+    f.evaluate(h.parametrization, h.dim_in, xs.data(), n, ys.data(), kept);
+    for (std::size_t i = 0; i < n; ++i) acc.add(xs.data() + i * d, ws[i], ys.data() + i * channels);
+    xs.clear();
+    ws.clear();
+  };
+  for_each_node(axes, [&](const double* x, const std::vector<std::size_t>& k, std::size_t) {
+    double w = 1;
+    for (std::size_t c = 0; c < d; ++c) w *= weights[c][k[c]];
+    xs.insert(xs.end(), x, x + d);
+    ws.push_back(w);
+    if (ws.size() == kBlock) flush();
+  });
+  if (!ws.empty()) flush();
+  out.nodes = nodes;
+  out.rule = "the trapezoid rule over a regular grid of " + std::to_string(o.resolution) +
+             " points per coordinate spanning the samples, each the inverse distance weighted "
+             "value of its " +
+             std::to_string(std::min<std::size_t>(
+                 static_cast<std::size_t>(o.interpolation.neighbours), samples.size())) +
+             " nearest samples";
+  acc.finish(out);
+  return out;
+}
+
+std::string moment_name(const Moments& m, std::size_t k) {
+  std::string s;
+  for (std::size_t c = 0; c < m.dims.size(); ++c) {
+    const int e = m.indices[k][c];
+    if (!e) continue;
+    s += (s.empty() ? "" : " ") + m.dim_names[c] + (e > 1 ? "^" + std::to_string(e) : "");
+  }
+  return s;
+}
+
+std::string format_moments(const Moments& m) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> head = {""};
+  for (std::size_t c = 0; c < m.mu0.size(); ++c) head.push_back("channel " + std::to_string(c));
+  rows.push_back(head);
+  const auto row = [&](const std::string& name, const std::vector<double>& v) {
+    std::vector<std::string> r = {name};
+    for (double x : v) r.push_back(io::format_double(x));
+    rows.push_back(r);
+  };
+  row("mu0", m.mu0);
+  for (std::size_t k = 0; k < m.indices.size(); ++k) row("mu[" + moment_name(m, k) + "]", m.mu[k]);
+  for (std::size_t k = 0; k < m.indices.size(); ++k)
+    row("kappa[" + moment_name(m, k) + "]", m.kappa[k]);
+  std::vector<std::size_t> width(head.size(), 0);
+  for (const auto& r : rows)
+    for (std::size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
+  std::string out = "# " + m.rule + "; " + std::to_string(m.nodes) + " nodes\n";
+  for (const auto& r : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < r.size(); ++c) {
+      std::string cell = r[c];
+      const std::size_t pad = width[c] - cell.size();
+      line += c == 0 ? cell + std::string(pad, ' ') : "  " + std::string(pad, ' ') + cell;
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string moments_json(const Moments& m) {
+  const auto list = [](const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + io::format_double(v[i]);
+    return s + "]";
+  };
+  const auto quoted = [](const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) q += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+    return q + "\"";
+  };
+  std::string s =
+      "{\"rule\": " + quoted(m.rule) + ", \"nodes\": " + std::to_string(m.nodes) + ", \"dims\": [";
+  for (std::size_t k = 0; k < m.dims.size(); ++k) s += (k ? ", " : "") + quoted(m.dim_names[k]);
+  s += "], \"mu0\": " + list(m.mu0) + ", \"moments\": [";
+  for (std::size_t k = 0; k < m.indices.size(); ++k) {
+    std::string e = "[";
+    for (std::size_t c = 0; c < m.indices[k].size(); ++c)
+      e += (c ? ", " : "") + std::to_string(m.indices[k][c]);
+    s += std::string(k ? ", " : "") + "{\"name\": " + quoted(moment_name(m, k)) +
+         ", \"exponents\": " + e + "], \"mu\": " + list(m.mu[k]) +
+         ", \"kappa\": " + list(m.kappa[k]) + "}";
+  }
+  return s + "]}\n";
+}
+
+}  // namespace alta::stats
