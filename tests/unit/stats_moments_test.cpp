@@ -133,9 +133,17 @@ TEST(Moments, ChooseTheirCoordinatesAndRefuseWhatTheyCannotDo) {
   EXPECT_EQ(m.dim_names, (std::vector<std::string>{"x2", "x0"}));
   EXPECT_EQ(m.indices.size(), 5u);
   EXPECT_NEAR(kappa(m, {1, 0}), 1, 1e-12);  // x2's mean: f does not depend on it
-  // x0 under the trapezoid weights (1/2, 1, 1/2) times f = 1, 2, 3:
-  // (0 * 0.5 + 1 * 2 + 2 * 1.5) / (0.5 + 2 + 1.5) = 1.25.
-  EXPECT_NEAR(kappa(m, {0, 1}), 1.25, 1e-12);
+  // x0 under equal cells and f = 1, 2, 3: (0 * 1 + 1 * 2 + 2 * 3) / 6.
+  EXPECT_NEAR(kappa(m, {0, 1}), 8.0 / 6, 1e-12);
+  // On unequal nodes 0, 1, 3 (cells 1, 1.5, 2): f = 1 weighs x0 as
+  // (0 * 1 + 1 * 1.5 + 3 * 2) / 4.5.
+  stream::SampleBlock u(1, 1, false);
+  for (double x : {0.0, 1.0, 3.0}) {
+    const double f = 1;
+    u.push_back(&x, &f);
+  }
+  EXPECT_NEAR(kappa(moments(header(1, 1), u, {}), {1}), 7.5 / 4.5, 1e-12);
+  EXPECT_NEAR(moments(header(1, 1), u, {}).mu0[0], 4.5, 1e-12);
   o.dims = {3};
   EXPECT_THROW(moments(header(3, 1), b, o), UsageError);
   o.dims = {0, 0};

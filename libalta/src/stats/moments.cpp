@@ -91,13 +91,16 @@ std::vector<std::vector<int>> multi_indices(int m, int max) {
   return out;
 }
 
-// The trapezoid weights of nodes a (ascending): half the distance between
-// a node's neighbours, half a cell at either end; 1 for a single node.
-std::vector<double> trapezoid(const std::vector<double>& a) {
+// The measure of each node's cell on one axis (ascending nodes): the cell
+// reaches halfway to either neighbour, and as far again past an end node
+// as it reaches inside, so that equal cells (an image's pixels, whose
+// centres the nodes are) weigh the same; 1 for a single node.
+std::vector<double> cell_widths(const std::vector<double>& a) {
   std::vector<double> w(a.size(), 1.0);
   if (a.size() < 2) return w;
   for (std::size_t k = 0; k < a.size(); ++k) {
-    const double left = k ? a[k] - a[k - 1] : 0, right = k + 1 < a.size() ? a[k + 1] - a[k] : 0;
+    const double left = k ? a[k] - a[k - 1] : a[1] - a[0];
+    const double right = k + 1 < a.size() ? a[k + 1] - a[k] : a[k] - a[k - 1];
     w[k] = 0.5 * (left + right);
   }
   return w;
@@ -254,7 +257,7 @@ Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
 
   if (grid) {
     std::vector<std::vector<double>> weights;
-    for (const auto& a : grid->axes) weights.push_back(trapezoid(a));
+    for (const auto& a : grid->axes) weights.push_back(cell_widths(a));
     const std::vector<double> zero(channels, 0.0);
     for_each_node(grid->axes,
                   [&](const double* x, const std::vector<std::size_t>& k, std::size_t node) {
@@ -268,7 +271,7 @@ Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
     std::string shape;
     for (const auto& a : grid->axes)
       shape += (shape.empty() ? "" : " x ") + std::to_string(a.size());
-    out.rule = "the trapezoid rule over the data's " + shape + " grid";
+    out.rule = "each node of the data's " + shape + " grid times its cell's measure";
     acc.finish(out);
     return out;
   }
@@ -297,7 +300,7 @@ Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
   io_options.outside = filter::Outside::kZero;
   const filter::Interpolant f(h, samples, io_options);
   std::vector<std::vector<double>> weights;
-  for (const auto& a : axes) weights.push_back(trapezoid(a));
+  for (const auto& a : axes) weights.push_back(cell_widths(a));
   // In blocks, so that a grid of millions of nodes costs one block of them.
   constexpr std::size_t kBlock = 65536;
   std::vector<double> xs, ws, ys;
@@ -319,9 +322,9 @@ Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
   });
   if (!ws.empty()) flush();
   out.nodes = nodes;
-  out.rule = "the trapezoid rule over a regular grid of " + std::to_string(o.resolution) +
-             " points per coordinate spanning the samples, each the inverse distance weighted "
-             "value of its " +
+  out.rule = "each node of a regular grid of " + std::to_string(o.resolution) +
+             " points per coordinate spanning the samples times its cell's measure, its value "
+             "the inverse distance weighted one of its " +
              std::to_string(std::min<std::size_t>(
                  static_cast<std::size_t>(o.interpolation.neighbours), samples.size())) +
              " nearest samples";

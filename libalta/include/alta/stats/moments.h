@@ -12,12 +12,14 @@
 // co-kurtosis), from the moments by the partition formula
 // kappa = sum over partitions P of (|P| - 1)! (-1)^(|P| - 1) prod_B mu_B.
 //
-// The integral is a quadrature over the data's grid: a dataset whose
-// samples lie on a rectilinear grid (a slice, MERL's bins) is integrated by
-// the trapezoid rule over its nodes (a missing node counts as zero); a
-// scattered dataset is first interpolated (inverse distance, the
-// interpolation's options) onto a regular grid of `resolution` points per
-// coordinate spanning its samples, and integrated there the same way.
+// The integral is a sum over the data's grid: a dataset whose samples lie
+// on a rectilinear grid (a slice, MERL's bins) is a value per node times
+// the measure of the node's cell, reaching halfway to each neighbour (and
+// as far past an end node as inside: an image's pixels weigh the same); a
+// missing node counts as zero. A scattered dataset is first interpolated
+// (inverse distance, the interpolation's options) onto a regular grid of
+// `resolution` points per coordinate spanning its samples, and summed there
+// the same way.
 //
 // ALTA's data2moments is reproduced by `alta`: 100 points per coordinate
 // at min + (max - min) i / 100 (a left Riemann sum) over the box of the
