@@ -35,7 +35,7 @@ export PATH="$BIN:$T/pybin:$PATH" DATA T
 
 # Every tool (a check below fails when tools/ holds one this list lacks).
 TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-read-astm alta-read-table alta-write-text
-alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump
+alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump alta-interpolate alta-moments
 alta-export-glsl alta-export-cpp alta-export-matlab"
 TOOLS=$(echo $TOOLS)
 for t in $TOOLS; do
@@ -406,6 +406,7 @@ stream_cmd() {
     alta-eval) echo "alta-eval \"\$LAMBERT\" $2" ;;
     alta-compare) echo "alta-compare \"\$SMALL\" $2" ;;
     alta-diff) echo "alta-diff \"\$SMALL\" $2" ;;
+    alta-interpolate) echo "alta-interpolate \"\$SMALL\" $2" ;;
     *) echo "$1 $2" ;;
   esac
 }
@@ -417,7 +418,7 @@ model_cmd() {
   esac
 }
 STREAM_TOOLS="alta-write-merl alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval
-alta-compare alta-diff alta-dump"
+alta-compare alta-diff alta-dump alta-interpolate alta-moments"
 STREAM_TOOLS=$(echo $STREAM_TOOLS)
 MODEL_TOOLS="alta-eval alta-export-glsl alta-export-cpp alta-export-matlab alta-fit"
 ok_cmd() {
@@ -656,6 +657,38 @@ expect_saying "--degrees on a table whose angles look like radians warns" \
 expect_saying "--radians on a table with an angle beyond 2 pi warns" \
   'printf "t,u,f\n0.1,30,1\n" | alta-read-table --radians --columns theta_i=1,theta_o=2,value=3 > /dev/null' \
   "alta-read-table: warning: an angle is 30, beyond 2 pi: the table may be in degrees, which were read as radians"
+
+# --- interpolation and moments ----------------------------------------------
+
+GOLDS='"$T/in/gold.bin"'
+expect_output "a source interpolated at its own positions is itself" "l2       0" \
+  'alta-interpolate '"$GOLDS $GOLDS"' | alta-compare '"$GOLDS"' - | grep "^l2"'
+expect_output "bilinear on a MERL slice's grid, at its own positions, is itself" "l2       0" \
+  'alta-interpolate --method linear '"$GOLDS $GOLDS"' | alta-compare '"$GOLDS"' - | grep "^l2"'
+expect_saying "alta-interpolate -v says what it did" 'alta-interpolate -v "$T/in/tape.bin" "$T/in/tape.bin" > /dev/null' \
+  "alta-interpolate: interpolated 7405 positions from 7405 samples (8 neighbours, power 2); 0 outside the source's reach dropped"
+expect_error "an unknown --method" 64 alta-interpolate "--method is idw, linear or nearest, not 'cubic'" \
+  'alta-interpolate --method cubic "$SMALL" "$SMALL"'
+expect_error "-k 0" 64 alta-interpolate "the number of neighbours must be 1 to 1024, not 0 (--neighbours)" \
+  'alta-interpolate -k 0 "$SMALL" "$SMALL"'
+expect_error "source and positions both on stdin" 64 alta-interpolate "both the source and the positions are standard input" \
+  'alta-interpolate - < "$SMALL"'
+expect_error "a grid method on scattered data" 65 alta-interpolate "the source's samples are not on a grid" \
+  'alta-interpolate --method linear "$T/in/tape.bin" "$SMALL"'
+expect_error "a source of two datasets" 65 alta-interpolate "datasets; the source of an interpolation is one" \
+  'cat "$SMALL" "$SMALL" > "$T/junk/two.bin"; alta-interpolate "$T/junk/two.bin" "$SMALL"'
+expect_output "moments of a MERL slice over its grid" "# each node of the data's 90 x 90 x 1 grid times its cell's measure; 8100 nodes" \
+  'alta-moments --order 1 "$T/in/gold.bin" | head -n 1'
+expect_output "--dims by name, --order 1: mu0, the mean, its cumulant" "3" \
+  'alta-moments --dims theta_d --order 1 "$T/in/gold.bin" | tail -n +3 | wc -l | tr -d " "'
+expect_error "--dims of a coordinate the data lacks" 64 alta-moments "the data has 3 coordinates; there is no coordinate 5 (--dims)" \
+  'alta-moments --dims 5 "$T/in/gold.bin"'
+expect_error "--dims by an unknown name" 64 alta-moments "RUSIN_TH_TD_PD has no coordinate 'theta_x' (--dims)" \
+  'alta-moments --dims theta_x "$T/in/gold.bin"'
+expect_error "--order 5" 64 alta-moments "moments are of order 1 to 4, not 5 (--order)" \
+  'alta-moments --order 5 "$T/in/gold.bin"'
+expect_error "--alta on data that is not a slice" 65 alta-moments "ALTA's data2moments integrates a slice" \
+  'alta-moments --alta "$SMALL"'
 
 # --- OpenEXR images ---------------------------------------------------------
 
