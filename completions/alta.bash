@@ -48,6 +48,7 @@ _alta() {
       opts+=" --delimiter --comment"
       ;;
     alta-write-text) opts="$common --binary" ;;
+    alta-albedo) opts="$common --theta --points --data --method" ;;
     alta-interpolate) opts="$common --method -k --neighbours --power --distance-param --outside" ;;
     alta-moments) opts="$common --dims --order --resolution -k --neighbours --alta --json" ;;
     alta-reparam) opts="$common --to --list" ;;
@@ -171,5 +172,5 @@ _alta() {
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text \
   alta-read-astm alta-read-table alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
-  alta-diff alta-dump alta-interpolate alta-moments \
+  alta-diff alta-dump alta-interpolate alta-moments alta-albedo \
   alta-export-cpp alta-export-glsl alta-export-matlab

@@ -35,7 +35,7 @@ export PATH="$BIN:$T/pybin:$PATH" DATA T
 
 # Every tool (a check below fails when tools/ holds one this list lacks).
 TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-read-astm alta-read-table alta-write-text
-alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump alta-interpolate alta-moments
+alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump alta-interpolate alta-moments alta-albedo
 alta-export-glsl alta-export-cpp alta-export-matlab"
 TOOLS=$(echo $TOOLS)
 for t in $TOOLS; do
@@ -431,6 +431,7 @@ ok_cmd() {
     alta-read-astm) echo 'alta-read-astm "$T/in/small.astm"' ;;
     alta-read-table) echo 'alta-read-table --degrees --columns theta_i=ti,theta_o=to,value=f "$T/in/lab.csv"' ;;
     alta-export-*) model_cmd "$1" '"$LAMBERT"' ;;
+    alta-albedo) echo 'alta-albedo --theta 0,45 --points 8 "$LAMBERT"' ;;
     *) [[ " $STREAM_TOOLS " == *" $1 "* ]] && stream_cmd "$1" '"$SMALL"' ;;
   esac
 }
@@ -689,6 +690,12 @@ expect_error "--order 5" 64 alta-moments "moments are of order 1 to 4, not 5 (--
   'alta-moments --order 5 "$T/in/gold.bin"'
 expect_error "--alta on data that is not a slice" 65 alta-moments "ALTA's data2moments integrates a slice" \
   'alta-moments --alta "$SMALL"'
+
+expect_output "lambert's albedo is kd at every incidence" "        0     0.1     0.2     0.3" \
+  'alta-albedo --theta 0 --points 8 "$LAMBERT" | sed -n 2p | sed "s/  *[0-9.e-]*e-1[0-9]//g"'
+expect_error "an incidence of 90 degrees" 64 alta-albedo "an incidence angle of 90 degrees; they lie in [0, 90) (--theta)" \
+  'alta-albedo --theta 90 "$LAMBERT"'
+expect_error "a stream given as a model" 65 alta-albedo "" 'alta-albedo "$SMALL"'
 
 # --- OpenEXR images ---------------------------------------------------------
 
