@@ -4,7 +4,6 @@
 #include "alta/filter/evaluate.h"
 #include "alta/filter/grid.h"
 #include "alta/model/model_file.h"
-#include "alta/param/parametrization.h"
 
 namespace {
 
@@ -38,7 +37,8 @@ int main(int argc, char** argv) {
                       "of its cell (the default of 2-D grids without --min and --max: an "
                       "image's pixels)");
   // GridSpec's fields, as its messages name them.
-  tool.set_field_names({{"resolution", "--resolution"}, {"min", "--min"}, {"max", "--max"}});
+  tool.set_field_names(
+      {{"grid", "--grid"}, {"resolution", "--resolution"}, {"min", "--min"}, {"max", "--max"}});
   return tool.run(argc, argv, [&] {
     const auto model = alta::model::read_model(options.model_path);
     alta::filter::ModelEvaluator eval(model, tool.output());
@@ -52,35 +52,16 @@ int main(int argc, char** argv) {
     }
     if (tool.input_path() != "-")
       throw alta::UsageError("--grid evaluates on a grid: give no input stream");
-    alta::filter::GridSpec grid;
-    if (options.grid == "merl" || options.grid == "MERL") {
-      grid.merl = true;
-    } else {
-      auto p = alta::param::parse_parametrization(options.grid);
-      if (!p)
-        throw alta::UsageError("unknown --grid " + alta::in_quotes(options.grid) +
-                               "; give 'merl' or a parametrization ('alta-reparam --list')");
-      std::vector<int> resolution;
-      for (double r : alta::cli::parse_number_list("--resolution", options.resolution))
-        resolution.push_back(static_cast<int>(r));
-      if (options.min.empty() && options.max.empty()) {
-        // An image's grid: ALTA's rectangle of a 2-D parametrization.
-        if (alta::param::dimension(*p) != 2)
-          throw alta::UsageError("--grid " + std::string(alta::param::name(*p)) +
-                                 " needs --min and --max; only 2-D parametrizations have a "
-                                 "default, the rectangle of their images");
-        if (resolution.size() != 2)
-          throw alta::UsageError("--resolution needs 2 values, W,H, for --grid " +
-                                 std::string(alta::param::name(*p)));
-        grid = alta::filter::image_grid(*p, resolution[0], resolution[1]);
-      } else {
-        grid.parametrization = *p;
-        grid.resolution = resolution;
-        grid.min = alta::cli::parse_number_list("--min", options.min);
-        grid.max = alta::cli::parse_number_list("--max", options.max);
-        grid.cells = options.cells;
-      }
-    }
+    alta::filter::GridRequest request{options.grid, {}, {}, {}, options.cells};
+    // An option not given is an empty list, for grid_spec to judge.
+    const auto list = [](const char* flag, const std::string& text) {
+      return text.empty() ? std::vector<double>{} : alta::cli::parse_number_list(flag, text);
+    };
+    for (double r : list("--resolution", options.resolution))
+      request.resolution.push_back(static_cast<int>(r));
+    request.min = list("--min", options.min);
+    request.max = list("--max", options.max);
+    const auto grid = alta::filter::grid_spec(request);
     alta::stream::Header base;
     base.dim_out = model.channels();
     base.history = model.origin().history;

@@ -36,6 +36,36 @@ GridSpec image_grid(param::Parametrization p, int width, int height) {
   return g;
 }
 
+GridSpec grid_spec(const GridRequest& r) {
+  GridSpec grid;
+  if (r.name == "merl" || r.name == "MERL") {
+    grid.merl = true;
+    return grid;
+  }
+  const auto p = param::parse_parametrization(r.name);
+  if (!p)
+    throw UsageError("unknown " + field("grid") + " " + in_quotes(r.name) +
+                     "; give 'merl' or a parametrization ('alta-reparam --list')");
+  if (r.min.empty() && r.max.empty()) {
+    // An image's grid: ALTA's rectangle of a 2-D parametrization.
+    if (param::dimension(*p) != 2)
+      throw UsageError(field("grid") + " " + std::string(param::name(*p)) + " needs " +
+                       field("min") + " and " + field("max") +
+                       "; only 2-D parametrizations have a default, the rectangle of their "
+                       "images");
+    if (r.resolution.size() != 2)
+      throw UsageError(field("resolution") + " needs 2 values, W,H, for " + field("grid") + " " +
+                       std::string(param::name(*p)));
+    return image_grid(*p, r.resolution[0], r.resolution[1]);
+  }
+  grid.parametrization = *p;
+  grid.resolution = r.resolution;
+  grid.min = r.min;
+  grid.max = r.max;
+  grid.cells = r.cells;
+  return grid;
+}
+
 void write_grid(const GridSpec& g, const Header& base, SampleSink& sink) {
   g.validate();
   Header h = base;

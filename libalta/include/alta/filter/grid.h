@@ -2,6 +2,7 @@
 // (ALTA's brdf2data): MERL's bins, or a box in any parametrization.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "alta/param/parametrization.h"
@@ -30,6 +31,22 @@ struct GridSpec {
 // parametrization (io::default_image_layout): its cells' centres. Throws
 // DataError for a parametrization without two coordinates.
 GridSpec image_grid(param::Parametrization p, int width, int height);
+
+// A grid as a tool's options describe it: name "merl" (any case: MERL's
+// bins) or a parametrization's; resolution, min and max per coordinate;
+// without min and max, a 2-D parametrization's image rectangle (cells of
+// its ALTA layout, resolution W,H). The fields are named in messages.
+struct GridRequest {
+  std::string name;
+  std::vector<int> resolution;
+  std::vector<double> min, max;
+  bool cells = false;
+};
+
+// The grid the request describes. Throws UsageError for an unknown name
+// (pointing at alta-reparam --list), a grid of more than two dimensions
+// without min and max, or an image grid without two resolutions.
+GridSpec grid_spec(const GridRequest& request);
 
 // Writes the grid's positions as one dataset of dim_out zero values into
 // sink, in chunks (a model evaluator replaces the values).
