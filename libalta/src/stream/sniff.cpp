@@ -95,7 +95,7 @@ std::string describe_guess(ContentGuess g) {
     case ContentGuess::kOpenExr:
       return "it looks like an OpenEXR image";
     case ContentGuess::kRglTensor:
-      return "it looks like an RGL tensor (.bsdf) file";
+      return "it looks like an RGL tensor (.bsdf) file, try alta-read-rgl";
     case ContentGuess::kJson:
       return "it looks like JSON";
     case ContentGuess::kOtherText:
