@@ -34,7 +34,7 @@ fi
 export PATH="$BIN:$T/pybin:$PATH" DATA T
 
 # Every tool (a check below fails when tools/ holds one this list lacks).
-TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-read-astm alta-write-text
+TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-read-astm alta-read-rgl alta-write-text
 alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump
 alta-export-glsl alta-export-cpp alta-export-matlab"
 TOOLS=$(echo $TOOLS)
@@ -345,6 +345,11 @@ printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n' 1 400nm,pol_i >"$T/in/column.astm
 printf "$astm_head"'50,0,30,180,0.01,0.02\n' 1 400nm,700nm >"$T/in/degrees.astm"
 printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.4' 2 400nm,700nm >"$T/in/cut.astm"
 printf 'SAMPLE_NAME Blue Lucite\nNUM_POINTS 1\n\n0.87,0,0.57,0,0.01,0.02\n' >"$T/in/novars.astm"
+# RGL tensor files (tests/data/make-rgl.py says what each holds).
+for k in good spectral aniso cut magic offset shape dtype missing nan; do
+  python3 "$DATA/make-rgl.py" "$k" "$T/in/$k.bsdf" || exit 1
+done
+cp "$T/in/good.bsdf" "$T/in/small.bsdf"
 
 # Models: Lambert with kd per RGB channel as JSON (the form people write;
 # see model_file.h), and as alta-fit writes it; each cut short; a model of
@@ -408,6 +413,7 @@ ok_cmd() {
     alta-write-png) echo 'alta-write-png "$T/in/slice.bin"' ;;
     alta-read-text) echo 'alta-read-text "$TXT"' ;;
     alta-read-astm) echo 'alta-read-astm "$T/in/small.astm"' ;;
+    alta-read-rgl) echo 'alta-read-rgl "$T/in/small.bsdf"' ;;
     alta-export-*) model_cmd "$1" '"$LAMBERT"' ;;
     *) [[ " $STREAM_TOOLS " == *" $1 "* ]] && stream_cmd "$1" '"$SMALL"' ;;
   esac
@@ -591,6 +597,67 @@ expect_error "ASTM file where a stream is expected" 65 alta-info \
   "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-info < "$T/in/small.astm"'
 expect_error "ASTM file where ALTA text is expected" 65 alta-read-text \
   "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-read-text "$T/in/small.astm"'
+
+# --- RGL tensor files -------------------------------------------------------
+
+# The valid mask of small.bsdf is its last 12 bytes (3 incident directions x
+# 8 x 4 grid points), its bits set below the horizon: the samples are its
+# clear bits.
+clear=$(python3 -c 'import sys; b = open(sys.argv[1], "rb").read()[-12:]; print(96 - sum(bin(x).count("1") for x in b))' "$T/in/small.bsdf")
+expect_output "RGL measured samples: the mask's clear bits" "samples:         $clear" \
+  'alta-read-rgl "$T/in/small.bsdf" | alta-info | grep "^samples:"'
+expect_output "RGL file from stdin" "values:          rgb, per-steradian" \
+  'cat "$T/in/small.bsdf" | alta-read-rgl | alta-info | grep "^values:"'
+expect_output "RGL spectral file" "values:          spectral, per-steradian" \
+  'alta-read-rgl "$T/in/spectral.bsdf" | alta-info | grep "^values:"'
+expect_output "RGL luminance on request" "dimensions:      4 -> 1" \
+  'alta-read-rgl --values luminance "$T/in/small.bsdf" | alta-info | grep "^dimensions:"'
+expect_output "RGL on the MERL grid" "parametrization: RUSIN_TH_TD_PD" \
+  'alta-read-rgl --grid merl "$T/in/aniso.bsdf" | alta-info | grep "^parametrization:"'
+run 'alta-read-rgl -v "$T/in/small.bsdf" > /dev/null'
+if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -qF "valid mask read inverted (bits agreeing: 0 as is, 96 inverted)" "$T/err"; then
+  pass "alta-read-rgl -v says how it read the mask"
+else
+  fail "alta-read-rgl -v says how it read the mask" "exit status $rc, stderr:"
+  show_err
+fi
+expect_error "RGL file cut short" 65 alta-read-rgl \
+  "truncated tensor file? $T/in/cut.bsdf: field 9 of 11 'rgb'" 'alta-read-rgl "$T/in/cut.bsdf" > /dev/null'
+expect_error "RGL file with another magic" 65 alta-read-rgl "is not a tensor file" \
+  'alta-read-rgl "$T/in/magic.bsdf" > /dev/null'
+expect_error "RGL field beyond the end of the file" 65 alta-read-rgl \
+  "field 9 of 11 'rgb' (float32, 1 x 3 x 3 x 4 x 8, 1152 bytes at offset" 'alta-read-rgl "$T/in/offset.bsdf" > /dev/null' \
+  "ends beyond the file's"
+expect_error "RGL shape of 2^64 elements" 65 alta-read-rgl \
+  "'vndf' has shape 4294967296 x 4294967296 x 5 x 6, more elements than any file holds" \
+  'alta-read-rgl "$T/in/shape.bsdf" > /dev/null'
+expect_error "RGL field of another type" 65 alta-read-rgl "field 'theta_i' holds float64 elements, not float32 ones" \
+  'alta-read-rgl "$T/in/dtype.bsdf" > /dev/null'
+expect_error "RGL file without its vndf" 65 alta-read-rgl "has no field 'vndf'" \
+  'alta-read-rgl "$T/in/missing.bsdf" > /dev/null'
+expect_error "RGL value that is not a number" 65 alta-read-rgl \
+  "field 'rgb' element 115 (at 0, 1, 0, 2, 3) is nan, not a finite number" 'alta-read-rgl "$T/in/nan.bsdf" > /dev/null'
+expect_error "RGL spectra asked of an RGB file" 65 alta-read-rgl "has no field 'spectra'" \
+  'alta-read-rgl --values spectral "$T/in/small.bsdf" > /dev/null'
+expect_error "empty RGL file" 65 alta-read-rgl "empty" 'alta-read-rgl < "$T/in/empty"'
+expect_error "stream where an RGL file is expected" 65 alta-read-rgl "an alta stream already" \
+  'alta-read-rgl < "$SMALL"'
+expect_error "ASTM file where an RGL file is expected" 65 alta-read-rgl "try alta-read-astm" \
+  'alta-read-rgl "$T/in/small.astm"'
+expect_error "RGL file where a stream is expected" 65 alta-info \
+  "it looks like an RGL tensor (.bsdf) file, try alta-read-rgl" 'alta-info < "$T/in/small.bsdf"'
+expect_error "unknown --values" 64 alta-read-rgl "--values: xyz not in" \
+  'alta-read-rgl --values xyz "$T/in/small.bsdf" > /dev/null'
+expect_error "--resolution without --grid (alta-read-rgl)" 64 alta-read-rgl "describe a --grid" \
+  'alta-read-rgl --resolution 4,4 "$T/in/small.bsdf" > /dev/null'
+expect_error "--valid with --grid" 64 alta-read-rgl "--valid reads the measured samples, not a --grid" \
+  'alta-read-rgl --grid merl --valid as-is "$T/in/small.bsdf" > /dev/null'
+expect_error "unknown --grid (alta-read-rgl)" 64 alta-read-rgl "unknown --grid 'nope'" \
+  'alta-read-rgl --grid nope "$T/in/small.bsdf" > /dev/null' "alta-reparam --list"
+expect_error "3-D grid without --min and --max (alta-read-rgl)" 64 alta-read-rgl \
+  "--grid RUSIN_TH_TD_PD needs --min and --max" \
+  'alta-read-rgl --grid RUSIN_TH_TD_PD --resolution 4,4,4 "$T/in/small.bsdf" > /dev/null'
 
 # --- OpenEXR images ---------------------------------------------------------
 
@@ -1175,7 +1242,7 @@ expect_error "--name not an identifier, whatever the model" 64 alta-export-matla
 
 # --- files that cannot be opened ------------------------------------------
 
-for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm; do
+for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm alta-read-rgl; do
   expect_error "missing input file ($t)" 66 "$t" "cannot open '$T/no/such/file'" \
     "$t \"\$T/no/such/file\" > /dev/null"
 done
@@ -1250,7 +1317,7 @@ expect_output "alta-clip --min -1e-3,-.5,-1 is accepted" "samples:         8100"
 # --- outputs --------------------------------------------------------------
 
 # The tools that write a stream (alta-fit a stream of models).
-for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm alta-reparam alta-clip alta-slice alta-eval alta-diff alta-fit; do
+for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm alta-read-rgl alta-reparam alta-clip alta-slice alta-eval alta-diff alta-fit; do
   cmd=$(ok_cmd "$t")
   expect_error "binary stream refused on a terminal ($t)" 73 "$t" "refusing to write" "\$PTY $cmd"
   if [ -s "$T/out" ]; then
@@ -1345,6 +1412,7 @@ quiet_pipe "closed pipe (alta-write-merl)" 'alta-write-merl "$T/in/gold.bin"'
 quiet_pipe "closed pipe (alta-read-exr)" 'alta-read-exr --keep-invalid "$T/in/rgba.exr"'
 quiet_pipe "closed pipe (alta-write-exr)" 'alta-write-exr "$T/in/slice.bin"'
 quiet_pipe "closed pipe (alta-write-png)" 'alta-write-png --scale 64 "$T/in/slice.bin"'
+quiet_pipe "closed pipe (alta-read-rgl on a grid)" 'alta-read-rgl --grid merl "$T/in/small.bsdf"'
 for t in alta-fit alta-eval alta-compare alta-dump alta-export-glsl alta-export-cpp alta-export-matlab alta-info; do
   quiet_pipe "closed pipe, plain run ($t)" "$(ok_cmd "$t")"
 done
