@@ -43,6 +43,7 @@ _alta() {
       ;;
     alta-read-text) opts="$common" ;;
     alta-read-astm) opts="$common --degrees --radians" ;;
+    alta-read-rgl) opts="$common --values --valid --grid --resolution --min --max --cells" ;;
     alta-write-text) opts="$common --binary" ;;
     alta-reparam) opts="$common --to --list" ;;
     alta-clip) opts="$common --min --max --ymin --ymax" ;;
@@ -79,6 +80,14 @@ _alta() {
       ;;
     --colormap)
       mapfile -t COMPREPLY < <(compgen -W "viridis magma diverging" -- "${cur,,}")
+      return 0
+      ;;
+    --values)
+      mapfile -t COMPREPLY < <(compgen -W "auto rgb spectral luminance" -- "${cur,,}")
+      return 0
+      ;;
+    --valid)
+      mapfile -t COMPREPLY < <(compgen -W "auto as-is inverted ignore" -- "${cur,,}")
       return 0
       ;;
     --channel | --decades | --exposure | --scale | --background)
@@ -164,6 +173,6 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text \
-  alta-read-astm alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
+  alta-read-astm alta-read-rgl alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
   alta-diff alta-dump \
   alta-export-cpp alta-export-glsl alta-export-matlab
