@@ -569,12 +569,12 @@ RglReadSummary read_rgl(const std::string& path, stream::SampleSink& sink,
       for (int b = 0; b < nt; ++b)
         for (int y = 0; y < s.grid_height; ++y)
           for (int x = 0; x < s.grid_width; ++x)
-            visit(a, b, f.measurement(a, b, x, y, value.data()));
+            visit(a, b, x, y, f.measurement(a, b, x, y, value.data()));
   };
 
   s.mask_reading = s.has_mask ? options.valid : RglValidMask::kIgnore;
   if (s.mask_reading == RglValidMask::kAuto) {
-    each([&](int, int, const RglBsdf::Measurement& r) {
+    each([&](int, int, int, int, const RglBsdf::Measurement& r) {
       if (std::abs(r.wo[2]) <= kHorizonSlack) return;
       const bool above = r.wo[2] > 0;
       (*r.mask_bit == above ? s.mask_as_is_votes : s.mask_inverted_votes)++;
@@ -595,7 +595,7 @@ RglReadSummary read_rgl(const std::string& path, stream::SampleSink& sink,
   sink.begin(h);
   stream::SampleBlock block(4, f.channels(), false);
   block.reserve(stream::kChunkSamples);
-  each([&](int a, int b, const RglBsdf::Measurement& r) {
+  each([&](int a, int b, int x, int y, const RglBsdf::Measurement& r) {
     if (!(r.wo[2] > kHorizonSlack)) {
       ++s.below_horizon;
       return;
@@ -607,6 +607,14 @@ RglReadSummary read_rgl(const std::string& path, stream::SampleSink& sink,
         return;
       }
     }
+    for (double v : value)
+      if (!std::isfinite(v))
+        throw DataError(file.name() + ": the value at theta_i " +
+                        format_double(f.theta_i()[static_cast<std::size_t>(b)]) + ", phi_i " +
+                        format_double(f.phi_i()[static_cast<std::size_t>(a)]) +
+                        " and its grid point " + std::to_string(x) + ", " + std::to_string(y) +
+                        " overflows: the table's value times D(m) / (4 sigma) / cos theta_o is " +
+                        format_double(v));
     const double horizontal = std::hypot(r.wo[0], r.wo[1]);
     const double pos[4] = {f.theta_i()[static_cast<std::size_t>(b)],
                            f.phi_i()[static_cast<std::size_t>(a)], std::atan2(horizontal, r.wo[2]),
@@ -628,6 +636,7 @@ void RglEvaluator::begin(const stream::Header& h) {
     throw DataError("the RGL BSDF is evaluated at directions; positions in " +
                     std::string(param::name(h.parametrization)) + " are not");
   param_ = h.parametrization;
+  evaluated_ = 0;
   stream::Header out = h;
   out.output_kind = f_.output_kind();
   out.units = param::Units::kPerSteradian;
@@ -645,8 +654,15 @@ void RglEvaluator::append(const stream::SampleView& v) {
   for (std::size_t i = 0; i < v.count; ++i) {
     const double* d = directions_.data() + i * param::kCartesianDim;
     // CARTESIAN's order: the view (wo), then the light (wi).
-    f_.eval(d + 3, d, values_.data() + i * channels);
+    double* out = values_.data() + i * channels;
+    f_.eval(d + 3, d, out);
+    for (std::size_t c = 0; c < channels; ++c)
+      if (!std::isfinite(out[c]))
+        throw DataError("the RGL BSDF overflows at sample " + std::to_string(evaluated_ + i) +
+                        " (the table's value times D(m) / (4 sigma) / cos theta_o is " +
+                        format_double(out[c]) + ")");
   }
+  evaluated_ += v.count;
   next_.append({v.count, v.dim_in, f_.channels(), v.inputs, values_, {}, {}});
 }
 

@@ -136,8 +136,9 @@ stream::Header rgl_header(const RglBsdf& f, const std::string& path);
 // phi_o of the view): every incident node, and every grid point whose
 // outgoing direction is above the horizon (cos theta_o > 1e-4: the points
 // the warp puts on the horizon itself are left out) and which the mask
-// (read as options say) calls valid. Throws DataError for a malformed file, and
-// when kAuto cannot tell which way round the mask is.
+// (read as options say) calls valid. Throws DataError for a malformed file, a
+// value that overflows once multiplied by its factor, and when kAuto cannot
+// tell which way round the mask is.
 RglReadSummary read_rgl(const std::string& path, stream::SampleSink& sink,
                         const RglReadOptions& options = {});
 
@@ -147,7 +148,8 @@ class RglEvaluator : public stream::SampleSink {
  public:
   // f must outlive the filter.
   RglEvaluator(const RglBsdf& f, stream::SampleSink& next) : f_(f), next_(next) {}
-  // Throws DataError for a parametrization that is not directional.
+  // Throws DataError for a parametrization that is not directional;
+  // append() when a value overflows, naming the sample.
   void begin(const stream::Header& header) override;
   void append(const stream::SampleView& samples) override;
   void finish() override { next_.finish(); }
@@ -157,6 +159,7 @@ class RglEvaluator : public stream::SampleSink {
   stream::SampleSink& next_;
   param::Parametrization param_{};
   std::vector<double> directions_, values_;
+  std::size_t evaluated_ = 0;  // samples of the current dataset
 };
 
 }  // namespace alta::io
