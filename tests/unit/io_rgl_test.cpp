@@ -178,6 +178,15 @@ TEST(TensorFile, RefusesBadContainers) {
   }
 }
 
+// A finding of fuzz_rgl: an empty regular file was read into a null buffer.
+TEST(TensorFile, EmptyFileIsNamed) {
+  TempFile f("empty.bsdf");
+  f.write("");
+  EXPECT_NE(data_error([&] { TensorFile::read(f.path()); }).find("is empty"), std::string::npos);
+  SampleCollector c;
+  EXPECT_NE(data_error([&] { read_rgl(f.path(), c); }).find("is empty"), std::string::npos);
+}
+
 TEST(TensorFile, RefusesHostileFields) {
   const auto with = [](Field f) { return tensor_file({std::move(f)}); };
   EXPECT_NE(data_error([&] {

@@ -142,7 +142,8 @@ TensorFile TensorFile::read(const std::string& path) {
       throw DataError(in.name() + " has " + std::to_string(in.size()) + " bytes, more than the " +
                       std::to_string(kMaxTensorFileBytes) + " alta reads from a tensor file");
     bytes.resize(static_cast<std::size_t>(in.size()));
-    bytes.resize(in.read(bytes.data(), bytes.size()));
+    // An empty file has no buffer to read into (data() may be null).
+    if (!bytes.empty()) bytes.resize(in.read(bytes.data(), bytes.size()));
   } else {
     // A pipe: read in pieces up to the same bound.
     std::size_t got = 0;
