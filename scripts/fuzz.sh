@@ -26,7 +26,7 @@ if ! [[ $seconds =~ ^[1-9][0-9]*$ ]]; then
   echo "usage: bash scripts/fuzz.sh [SECONDS_PER_TARGET]" >&2
   exit 64
 fi
-read -r -a targets <<<"${ALTA_FUZZ_TARGETS:-stream alta_data merl model_frame model_json alta_function exr astm}"
+read -r -a targets <<<"${ALTA_FUZZ_TARGETS:-stream alta_data merl model_frame model_json alta_function exr astm rgl}"
 
 bash scripts/deps.sh
 cmake --preset fuzz >/dev/null

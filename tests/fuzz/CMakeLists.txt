@@ -19,7 +19,7 @@ target_link_libraries(alta_fuzz_readers
   PUBLIC Eigen3::Eigen Ceres::ceres CapnProto::capnp CapnProto::capnp-json CapnProto::kj
          OpenEXR::OpenEXR)
 
-set(ALTA_FUZZ_TARGETS stream alta_data merl model_frame model_json alta_function exr astm)
+set(ALTA_FUZZ_TARGETS stream alta_data merl model_frame model_json alta_function exr astm rgl)
 set(ALTA_FUZZ_EXECUTABLES "")
 foreach(name ${ALTA_FUZZ_TARGETS})
   add_executable(fuzz_${name} ${name}.cpp)

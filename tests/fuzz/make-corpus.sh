@@ -17,7 +17,7 @@ export PATH=$bin:$PATH
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/alta-corpus.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr,astm}
+mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr,astm,rgl}
 
 # ALTA data: the two small fixtures as they are, the first rows of the
 # others, and a file of each kind the reader tells apart.
@@ -143,3 +143,14 @@ printf '\x00NUM_POINTS 1\nVARS theta_i,phi_i,theta_s,phi_s,BRDF\n0.1,0.2,0.3,0.4
 printf '\x00VARS theta_i,theta_s,phi_s,400nm,412.5nm,425 nm\n0.5,0.25,-3,1,2,3\n0.5,0.5,3,4,5,6\n' >three-angles.seed
 printf '\x02LAB_NAME x\nNUM_POINTS 2\nVARS theta_i,phi_i,theta_s,phi_s,R,G,B\n45,0,30,180,1,2,3\n80,-90,10,90,4,5,6\n' >degrees.seed
 printf '\x00NUM_POINTS 3\nVARS theta_i,phi_i,theta_s,phi_s,R,G,B\n0,0,0,0,1,2,3\n0,0,0,0,1,,3\n' >wrong-row.seed
+
+# RGL tensor files: the first byte chooses the values and the reading of the
+# valid mask (rgl.cpp), 0 for auto and auto. The files tests/data/make-rgl.py
+# writes, each a few KB.
+cd "$out/rgl"
+for k in good spectral aniso cut magic offset shape dtype missing nan; do
+  python3 "$data/make-rgl.py" "$k" "$scratch/$k.bsdf"
+  { printf '\x00'; cat "$scratch/$k.bsdf"; } >"$k.seed"
+done
+{ printf '\x07'; cat "$scratch/good.bsdf"; } >luminance-inverted.seed
+{ printf '\x0e'; cat "$scratch/spectral.bsdf"; } >spectral-ignore.seed
