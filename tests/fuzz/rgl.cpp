@@ -8,20 +8,21 @@
 // The reader promises one finished dataset of SPHERICAL_TL_PL_TV_PV
 // samples, its values of the kind and number its summary reports, finite
 // numbers; as many samples as the summary says, those and the points it
-// dropped making every incident node's grid; theta_o within [0, pi/2). The BSDF of a file that reads evaluates
-// at a few directions to finite values, zero below the horizon.
+// dropped making every incident node's grid; theta_o within [0, pi/2). The BSDF of a file that
+// reads evaluates at a few directions to finite values, zero below the horizon.
 //
 // Seeds (corpus/rgl/): the options byte, then small tensor files of
 // make-rgl.py's kinds (isotropic, spectral, anisotropic; cut, another
 // magic, a field beyond the end, an overflowing shape, another type, a
 // missing field, a NaN).
+#include "alta/io/rgl.h"
+
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "alta/error.h"
-#include "alta/io/rgl.h"
 #include "alta/io/tensor_file.h"
 #include "support.h"
 
@@ -30,7 +31,8 @@ namespace {
 using alta::fuzz::fail;
 
 void evaluate(const std::uint8_t* data, std::size_t size, alta::io::RglValues values) {
-  const auto file = alta::io::TensorFile::parse("fuzz", std::vector<unsigned char>(data, data + size));
+  const auto file =
+      alta::io::TensorFile::parse("fuzz", std::vector<unsigned char>(data, data + size));
   const alta::io::RglBsdf f(file, values);
   std::vector<double> out(static_cast<std::size_t>(f.channels()));
   const double dirs[][6] = {{0, 0, 1, 0, 0, 1},
@@ -75,9 +77,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fail("an RGL file's header is not what its summary says");
   if (s.samples != sink.samples() || d.samples.size() != s.samples)
     fail("an RGL file's samples are not what its summary says");
-  if (s.samples + s.below_horizon + s.masked !=
-      static_cast<std::uint64_t>(s.incident) * static_cast<std::uint64_t>(s.grid_width) *
-          static_cast<std::uint64_t>(s.grid_height))
+  if (s.samples + s.below_horizon + s.masked != static_cast<std::uint64_t>(s.incident) *
+                                                    static_cast<std::uint64_t>(s.grid_width) *
+                                                    static_cast<std::uint64_t>(s.grid_height))
     fail("an RGL file's samples and dropped points are not its grids");
   const std::vector<double>& in = d.samples.inputs();
   for (std::size_t i = 0; i + 3 < in.size(); i += 4)
