@@ -47,15 +47,6 @@ RglValues values_of(const std::string& s) {
                             : RglValues::kAuto;
 }
 
-std::string describe(const alta::io::RglBsdf& f) {
-  return std::string(f.isotropic() ? "isotropic" : "anisotropic") +
-         (f.reduction() > 1 ? " (1/" + std::to_string(f.reduction()) + " of the circle)" : "") +
-         ", " + std::to_string(f.theta_i().size() * f.phi_i().size()) + " incident directions, " +
-         std::to_string(f.grid_width()) + " x " + std::to_string(f.grid_height()) + " grid, " +
-         std::to_string(f.channels()) + " " + std::string(alta::param::name(f.output_kind())) +
-         " values";
-}
-
 void run(alta::cli::Tool& tool, const Options& o) {
   if (o.grid.empty()) {
     if (!o.resolution.empty() || !o.min.empty() || !o.max.empty() || o.cells)
@@ -98,7 +89,9 @@ void run(alta::cli::Tool& tool, const Options& o) {
   const auto grid = alta::filter::grid_spec(request);
   const auto file = alta::io::TensorFile::read(tool.input_path());
   const alta::io::RglBsdf bsdf(file, values_of(o.values));
-  tool.verbose("read '" + bsdf.description() + "': " + describe(bsdf));
+  tool.verbose("read '" + bsdf.description() +
+               "': " + std::to_string(bsdf.theta_i().size() * bsdf.phi_i().size()) +
+               " incident directions, " + (bsdf.isotropic() ? "isotropic" : "anisotropic"));
   alta::io::RglEvaluator eval(bsdf, tool.output());
   alta::filter::write_grid(grid, alta::io::rgl_header(bsdf, tool.input_path()), eval);
 }
