@@ -47,6 +47,7 @@ _alta() {
       opts="$common --columns --param --degrees --radians --select --lambda-unit --kind --units"
       opts+=" --delimiter --comment"
       ;;
+    alta-read-rgl) opts="$common --values --valid --grid --resolution --min --max --cells" ;;
     alta-write-text) opts="$common --binary" ;;
     alta-albedo) opts="$common --theta --points --data --method" ;;
     alta-interpolate) opts="$common --method -k --neighbours --power --distance-param --outside" ;;
@@ -86,6 +87,14 @@ _alta() {
       ;;
     --colormap)
       mapfile -t COMPREPLY < <(compgen -W "viridis magma diverging" -- "${cur,,}")
+      return 0
+      ;;
+    --values)
+      mapfile -t COMPREPLY < <(compgen -W "auto rgb spectral luminance" -- "${cur,,}")
+      return 0
+      ;;
+    --valid)
+      mapfile -t COMPREPLY < <(compgen -W "auto as-is inverted ignore" -- "${cur,,}")
       return 0
       ;;
     --channel | --decades | --exposure | --scale | --background)
@@ -171,6 +180,6 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text \
-  alta-read-astm alta-read-table alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
-  alta-diff alta-dump alta-interpolate alta-moments alta-albedo \
+  alta-read-astm alta-read-table alta-read-rgl alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit \
+  alta-eval alta-compare alta-diff alta-dump alta-interpolate alta-moments alta-albedo \
   alta-export-cpp alta-export-glsl alta-export-matlab

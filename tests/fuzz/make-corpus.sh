@@ -17,7 +17,7 @@ export PATH=$bin:$PATH
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/alta-corpus.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr,astm,table}
+mkdir -p "$out"/{stream,alta_data,merl,model_frame,model_json,alta_function,exr,astm,table,rgl}
 
 # ALTA data: the two small fixtures as they are, the first rows of the
 # others, and a file of each kind the reader tells apart.
@@ -152,3 +152,13 @@ printf '\x01ti\tpi\tto\tpo\tf\n0.5\t0\t-0.25\t3\t1.5\n"0.1"\t6.5\t0.2\t0\t2\n' >
 printf '\x02# th td pd r g b\n0.1 0.2 1.5 1 2 3\n0.3 0.4 0 4 5 6\n' >rusin-rgb.seed
 printf '\x13ti;to;lambda;f\n0;10;633;0.5\n0;20;1;0.25\n5;-5;633;1\n' >lambda-select.seed
 printf '\x00ti,to,f\n0,10,1\n0,"1""0",x\n' >bad-row.seed
+# RGL tensor files: the first byte chooses the values and the reading of the
+# valid mask (rgl.cpp), 0 for auto and auto. The files tests/data/make-rgl.py
+# writes, each a few KB.
+cd "$out/rgl"
+for k in good spectral aniso cut magic offset shape dtype missing nan; do
+  python3 "$data/make-rgl.py" "$k" "$scratch/$k.bsdf"
+  { printf '\x00'; cat "$scratch/$k.bsdf"; } >"$k.seed"
+done
+{ printf '\x07'; cat "$scratch/good.bsdf"; } >luminance-inverted.seed
+{ printf '\x0e'; cat "$scratch/spectral.bsdf"; } >spectral-ignore.seed
