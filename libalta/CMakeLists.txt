@@ -88,14 +88,15 @@ alta_module(param USES core LINKS Eigen3::Eigen)
 alta_module(stream USES param WIRE LINKS CapnProto::capnp CapnProto::capnp-json CapnProto::kj)
 target_sources(alta_stream PRIVATE ${ALTA_SCHEMA_OUT}/format/alta.capnp.c++)
 alta_module(image)
+alta_module(color)
 alta_module(io USES image stream param LINKS OpenEXR::OpenEXR PNG::PNG)
 alta_module(rational USES LINKS Eigen3::Eigen)
 alta_module(model USES io image stream param rational WIRE
             LINKS Eigen3::Eigen Ceres::ceres CapnProto::capnp CapnProto::capnp-json CapnProto::kj)
-alta_module(filter USES model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
+alta_module(filter USES color model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
 alta_module(export USES model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
-alta_module(stats USES filter model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
-alta_module(fit USES stats filter model rational io image stream param
+alta_module(stats USES filter color model rational io image stream param LINKS Eigen3::Eigen Ceres::ceres)
+alta_module(fit USES stats filter color model rational io image stream param
             LINKS Eigen3::Eigen Ceres::ceres NLopt::nlopt PkgConfig::IPOPT PkgConfig::CLP CGAL::CGAL)
 alta_module(cli USES io image stream param LINKS CLI11::CLI11 CapnProto::kj)
 
