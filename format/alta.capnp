@@ -108,6 +108,7 @@ struct Model {
   history @9 :List(Text);
   metadata @10 :List(Entry);
   rational @11 :RationalFunction;  # set: the model is this function, and terms is empty
+  wavelengths @12 :List(Float64);  # nm, one per channel, for a spectral model; else empty
 }
 
 # p_c(t) / q_c(t) per channel c, of the coordinates u of a parametrization,

@@ -12,6 +12,8 @@
 #include "alta/color/srgb.h"
 #include "alta/error.h"
 #include "alta/filter/color.h"
+#include "alta/filter/evaluate.h"
+#include "alta/model/model.h"
 #include "alta/stream/sink.h"
 
 namespace alta::filter {
@@ -165,5 +167,26 @@ TEST(ColorFilter, WhatHasNoColourIsRefused) {
   EXPECT_EQ(d.samples.values(), (std::vector<double>{2}));
 }
 
+// A model fitted per wavelength is evaluated to spectral values at its
+// wavelengths, which alta-color then takes; one that does not know them
+// gives values of no stated kind, which it refuses.
+TEST(ColorFilter, ASpectralModelEvaluatesToItsWavelengths) {
+  auto m = model::Model::parse("lambert", 2);
+  m.origin().output_kind = OutputKind::kSpectral;
+  auto h = header(OutputKind::kSpectral, 2);
+  h.wavelengths = {450, 650};
+  stream::SampleBlock b(3, 2, false);
+  const double x[3] = {0.1, 0.2, 0.3}, v[2] = {1, 1};
+  b.push_back(x, v);
+  for (bool known : {true, false}) {
+    m.origin().wavelengths = known ? std::vector<double>{500, 600} : std::vector<double>{};
+    stream::SampleCollector out;
+    ModelEvaluator eval(m, out);
+    stream::copy_dataset(h, b, eval);
+    const auto& got = out.datasets().at(0).header;
+    EXPECT_EQ(got.output_kind, known ? OutputKind::kSpectral : OutputKind::kUnspecified);
+    EXPECT_EQ(got.wavelengths, m.origin().wavelengths);
+  }
+}
 }  // namespace
 }  // namespace alta::filter

@@ -165,3 +165,45 @@ TEST(AltaFunctionFile, RefusesRationalFunctionsItCannotRead) {
 
 }  // namespace
 }  // namespace alta::model
+
+namespace alta::model {
+namespace {
+
+// A spectral model keeps the wavelengths of the data it was fitted to, in
+// both forms, and gives them back to the streams it is evaluated to.
+TEST(ModelWavelengths, RoundTripThroughBothFormsAndReachTheEvaluation) {
+  auto m = Model::parse("lambert", 3);
+  m.origin().output_kind = param::OutputKind::kSpectral;
+  m.origin().wavelengths = {400, 412.5, 700};
+  test::TempFile bin("m.model"), json("m.json");
+  const int fd = bin.open_for_writing();
+  write_model(m, fd);
+  ::close(fd);
+  json.write(model_to_json(m));
+  for (const auto* f : {&bin, &json}) {
+    const Model back = read_model(f->path());
+    EXPECT_EQ(back.origin().wavelengths, m.origin().wavelengths) << f->path();
+    EXPECT_EQ(back.origin().output_kind, param::OutputKind::kSpectral);
+  }
+  // Without wavelengths a model's JSON says nothing of them.
+  EXPECT_EQ(model_to_json(Model::parse("lambert", 1)).find("wavelengths"), std::string::npos);
+}
+
+TEST(ModelWavelengths, OnePerChannelOfASpectralModelOrNone) {
+  const auto json = [](const std::string& kind, const std::string& waves) {
+    return R"({"model": {"channels": 2, "outputKind": ")" + kind + R"(", "wavelengths": [)" +
+           waves + R"(], "terms": [{"factors": [{"type": "lambert"}]}]}})";
+  };
+  EXPECT_EQ(read_text(json("spectral", "500, 600")).origin().wavelengths,
+            (std::vector<double>{500, 600}));
+  EXPECT_NE(error_of(json("spectral", "500"))
+                .find("1 wavelengths; a spectral model has one per "
+                      "channel (2)"),
+            std::string::npos);
+  EXPECT_NE(error_of(json("rgb", "500, 600")).find("wavelengths"), std::string::npos);
+  EXPECT_NE(error_of(json("spectral", "500, -600")).find("wavelength -600 is not a positive"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace alta::model

@@ -12,10 +12,16 @@ void ModelEvaluator::begin(const stream::Header& h) {
   out.dim_out = model_.channels();
   out.output_kind = model_.origin().output_kind;
   out.units = model_.origin().units;
-  out.wavelengths.clear();
+  // A spectral model's values are at the wavelengths of the data it was
+  // fitted to; one that does not know them (written before models kept
+  // them) gives values of no stated kind rather than invent them.
+  out.wavelengths = model_.origin().wavelengths;
   out.confidence = stream::Confidence::kNone;
-  if (out.output_kind == param::OutputKind::kSpectral)
+  if (out.output_kind == param::OutputKind::kSpectral &&
+      out.wavelengths.size() != static_cast<std::size_t>(out.dim_out)) {
     out.output_kind = param::OutputKind::kUnspecified;
+    out.wavelengths.clear();
+  }
   evaluated_ = 0;
   next_.begin(out);
 }

@@ -99,6 +99,7 @@ model::Model fit(const DatasetSource& input, const FitRequest& request, const Fi
   auto& origin = model.origin();
   origin.output_kind = header.output_kind;
   origin.units = header.units;
+  origin.wavelengths = header.wavelengths;
   origin.history = header.history;
   origin.history.push_back(request.command_line);
   origin.metadata = header.metadata;

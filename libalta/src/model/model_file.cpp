@@ -37,6 +37,10 @@ void to_wire(const Model& m, alta::wire::Model::Builder out) {
   out.setChannels(static_cast<std::uint32_t>(m.channels()));
   out.setOutputKind(wire_io::to_wire(m.origin().output_kind));
   out.setUnits(wire_io::to_wire(m.origin().units));
+  if (!m.origin().wavelengths.empty()) {
+    auto w = out.initWavelengths(static_cast<unsigned>(m.origin().wavelengths.size()));
+    for (unsigned i = 0; i < w.size(); ++i) w.set(i, m.origin().wavelengths[i]);
+  }
   auto terms = out.initTerms(static_cast<unsigned>(m.terms().size()));
   for (unsigned t = 0; t < terms.size(); ++t) {
     const auto& factors = m.terms()[t].factors;
@@ -185,7 +189,7 @@ std::string decode_unicode_escapes(std::string_view json, const std::string& nam
   return out;
 }
 
-Model with_origin(Model m, alta::wire::Model::Reader in);
+Model with_origin(Model m, alta::wire::Model::Reader in, const std::string& where);
 Model rational_from_wire(alta::wire::RationalFunction::Reader in, int channels,
                          const std::string& where);
 
@@ -200,7 +204,7 @@ Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
   if (in.hasRational()) {
     if (in.getTerms().size() != 0)
       throw DataError(where + ": a model is either terms or a rational function, not both");
-    return with_origin(rational_from_wire(in.getRational(), channels, where), in);
+    return with_origin(rational_from_wire(in.getRational(), channels, where), in, where);
   }
   std::vector<Term> terms;
   for (auto wt : in.getTerms()) {
@@ -252,12 +256,29 @@ Model from_wire(alta::wire::Model::Reader in, const std::string& where) {
     terms.push_back(std::move(term));
   }
   if (terms.empty()) throw DataError(where + ": the model has no terms");
-  return with_origin(Model::from_terms(std::move(terms), channels), in);
+  return with_origin(Model::from_terms(std::move(terms), channels), in, where);
 }
 
-Model with_origin(Model m, alta::wire::Model::Reader in) {
+Model with_origin(Model m, alta::wire::Model::Reader in, const std::string& where) {
   m.origin().output_kind = wire_io::from_wire(in.getOutputKind());
   m.origin().units = wire_io::from_wire(in.getUnits());
+  // As a header's: one per channel of a spectral model, each a positive,
+  // finite number of nanometres, so that the streams the model is
+  // evaluated to hold what a header may.
+  const auto waves = in.getWavelengths();
+  if (waves.size() > 0) {
+    if (m.origin().output_kind != param::OutputKind::kSpectral ||
+        waves.size() != static_cast<unsigned>(m.channels()))
+      throw DataError(where + ": the model has " + std::to_string(waves.size()) +
+                      " wavelengths; a spectral model has one per channel (" +
+                      std::to_string(m.channels()) + "), any other none");
+    for (double w : waves) {
+      if (!(w > 0) || !std::isfinite(w))
+        throw DataError(where + ": the model's wavelength " + util::shortest_number(w) +
+                        " is not a positive, finite number of nanometres");
+      m.origin().wavelengths.push_back(w);
+    }
+  }
   for (auto h : in.getHistory()) m.origin().history.push_back(wire_io::text(h));
   for (auto e : in.getMetadata())
     m.origin().metadata.push_back({wire_io::text(e.getKey()), wire_io::text(e.getValue())});

@@ -2,8 +2,9 @@
 //
 // A ModelEvaluator is a filter: every dataset it receives leaves with the
 // same positions and the model's values there, one per model channel, in
-// the model's output kind and units. Confidence intervals are dropped: they
-// belonged to the measured values, not to the model's.
+// the model's output kind and units (and, for a spectral model, the
+// wavelengths of the data it was fitted to). Confidence intervals are
+// dropped: they belonged to the measured values, not to the model's.
 #pragma once
 
 #include <vector>

@@ -14,6 +14,8 @@ namespace alta::model {
 struct ModelOrigin {
   param::OutputKind output_kind = param::OutputKind::kUnspecified;
   param::Units units = param::Units::kUnspecified;
+  // nm, one per channel, for a model of spectral data; empty otherwise.
+  std::vector<double> wavelengths;
   std::vector<std::string> history;
   std::vector<stream::MetadataEntry> metadata;
 };
