@@ -46,6 +46,7 @@ _alta() {
     alta-write-text) opts="$common --binary" ;;
     alta-reparam) opts="$common --to --list" ;;
     alta-clip) opts="$common --min --max --ymin --ymax" ;;
+    alta-color) opts="$common --to --illuminant" ;;
     alta-slice) opts="$common --param --fix --tolerance --list" ;;
     alta-info) opts="$common" ;;
     alta-fit)
@@ -84,11 +85,19 @@ _alta() {
     --channel | --decades | --exposure | --scale | --background)
       return 0
       ;;
+    --illuminant)
+      mapfile -t COMPREPLY < <(compgen -W "D65 E" -- "${cur^^}")
+      return 0
+      ;;
     --compression)
       mapfile -t COMPREPLY < <(compgen -W "none rle zips zip piz pxr24 b44 b44a dwaa dwab" -- "${cur,,}")
       return 0
       ;;
     --to)
+      if [[ ${1##*/} == alta-color ]]; then
+        mapfile -t COMPREPLY < <(compgen -W "xyz rgb luminance" -- "${cur,,}")
+        return 0
+      fi
       local names
       names=$("$1" --list 2>/dev/null | cut -f1 | grep -vx UNKNOWN_INPUT)
       mapfile -t COMPREPLY < <(compgen -W "$names" -- "${cur^^}")
@@ -164,6 +173,6 @@ _alta() {
 }
 
 complete -F _alta alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text \
-  alta-read-astm alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare \
+  alta-read-astm alta-write-text alta-reparam alta-clip alta-color alta-slice alta-info alta-fit alta-eval alta-compare \
   alta-diff alta-dump \
   alta-export-cpp alta-export-glsl alta-export-matlab

@@ -35,7 +35,7 @@ export PATH="$BIN:$T/pybin:$PATH" DATA T
 
 # Every tool (a check below fails when tools/ holds one this list lacks).
 TOOLS="alta-read-merl alta-write-merl alta-read-exr alta-write-exr alta-write-png alta-read-text alta-read-astm alta-write-text
-alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump
+alta-reparam alta-clip alta-color alta-slice alta-info alta-fit alta-eval alta-compare alta-diff alta-dump
 alta-export-glsl alta-export-cpp alta-export-matlab"
 TOOLS=$(echo $TOOLS)
 for t in $TOOLS; do
@@ -345,6 +345,24 @@ printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n' 1 400nm,pol_i >"$T/in/column.astm
 printf "$astm_head"'50,0,30,180,0.01,0.02\n' 1 400nm,700nm >"$T/in/degrees.astm"
 printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n0.7,0,0.4' 2 400nm,700nm >"$T/in/cut.astm"
 printf 'SAMPLE_NAME Blue Lucite\nNUM_POINTS 1\n\n0.87,0,0.57,0,0.01,0.02\n' >"$T/in/novars.astm"
+# For alta-color: one BRDF column (luminance), one wavelength, wavelengths
+# outside the observer's range and a narrow range; and a spectral stream of
+# 0.5 everywhere at 360, 370, ..., 830 nm.
+printf "$astm_head"'0.87,0,0.57,0,0.01\n' 1 BRDF >"$T/in/brdf.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01\n' 1 550nm >"$T/in/one-wavelength.astm"
+printf "$astm_head"'0.87,0,0.57,0,0.01,0.02\n' 1 900nm,1000nm >"$T/in/infrared.astm"
+printf "$astm_head"'0.87,0,0.57,0,1,1,1,1,1,1,1,1,1,1,1\n' 1 \
+  500nm,510nm,520nm,530nm,540nm,550nm,560nm,570nm,580nm,590nm,600nm >"$T/in/narrow.astm"
+python3 - "$T/in/spectral.alta" <<'EOF' || exit 1
+import sys
+w = list(range(360, 831, 10))
+with open(sys.argv[1], "w") as f:
+    f.write("#DIM 3 %d\n#PARAM_IN RUSIN_TH_TD_PD\n#PARAM_OUT SPECTRAL\n" % len(w))
+    f.write("#WAVELENGTHS %s\n" % " ".join(map(str, w)))
+    for k in range(3):
+        f.write("%g 0.1 0.2 %s\n" % (0.1 * k, " ".join(["0.5"] * len(w))))
+EOF
+alta-read-text "$T/in/spectral.alta" >"$T/in/spectral.bin" || exit 1
 
 # Models: Lambert with kd per RGB channel as JSON (the form people write;
 # see model_file.h), and as alta-fit writes it; each cut short; a model of
@@ -380,6 +398,7 @@ stream_cmd() {
   case $1 in
     alta-write-merl) echo "alta-write-merl -q $2" ;;
     alta-reparam) echo "alta-reparam --to CARTESIAN $2" ;;
+    alta-color) echo "alta-color --to xyz $2" ;;
     # A tolerance of more than pi keeps every sample: any azimuth is on the plane.
     alta-slice) echo "alta-slice --param RUSIN_TH_TD_PD --fix phi_d=90deg --tolerance 3.2 $2" ;;
     alta-fit) echo "alta-fit -m lambert $2" ;;
@@ -396,7 +415,7 @@ model_cmd() {
     *) echo "$1 $2" ;;
   esac
 }
-STREAM_TOOLS="alta-write-merl alta-write-text alta-reparam alta-clip alta-slice alta-info alta-fit alta-eval
+STREAM_TOOLS="alta-write-merl alta-write-text alta-reparam alta-clip alta-color alta-slice alta-info alta-fit alta-eval
 alta-compare alta-diff alta-dump"
 STREAM_TOOLS=$(echo $STREAM_TOOLS)
 MODEL_TOOLS="alta-eval alta-export-glsl alta-export-cpp alta-export-matlab alta-fit"
@@ -408,6 +427,8 @@ ok_cmd() {
     alta-write-png) echo 'alta-write-png "$T/in/slice.bin"' ;;
     alta-read-text) echo 'alta-read-text "$TXT"' ;;
     alta-read-astm) echo 'alta-read-astm "$T/in/small.astm"' ;;
+    # Spectral values over the observer's whole range, 10 nm apart: no warning.
+    alta-color) echo 'alta-color --to xyz "$T/in/spectral.bin"' ;;
     alta-export-*) model_cmd "$1" '"$LAMBERT"' ;;
     *) [[ " $STREAM_TOOLS " == *" $1 "* ]] && stream_cmd "$1" '"$SMALL"' ;;
   esac
@@ -605,6 +626,72 @@ expect_error "ASTM file where a stream is expected" 65 alta-info \
   "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-info < "$T/in/small.astm"'
 expect_error "ASTM file where ALTA text is expected" 65 alta-read-text \
   "it looks like an ASTM E1392 text file, try alta-read-astm" 'alta-read-text "$T/in/small.astm"'
+
+# --- colour ----------------------------------------------------------------
+
+expect_error "alta-color without --to" 64 alta-color "--to" 'alta-color "$T/in/spectral.bin"'
+expect_error "alta-color --to of an unknown kind" 64 alta-color "unknown kind 'hsv' for --to" \
+  'alta-color --to hsv "$T/in/spectral.bin"'
+expect_error "alta-color --to spectral" 64 alta-color "--to is spectral" \
+  'alta-color --to spectral "$T/in/spectral.bin"'
+expect_error "alta-color --illuminant unknown" 64 alta-color "unknown illuminant 'D50'" \
+  'alta-color --to rgb --illuminant D50 "$T/in/spectral.bin"'
+expect_error "alta-color given values of no stated kind" 65 alta-color "no stated kind (1 channel)" \
+  'alta-color --to xyz "$T/in/tape.bin" > /dev/null'
+expect_error "alta-color given luminance for rgb" 65 alta-color "luminance, one channel" \
+  'alta-read-astm "$T/in/brdf.astm" | alta-color --to rgb > /dev/null'
+expect_error "alta-color given one wavelength" 65 alta-color "1 wavelength (550 nm) has no colour" \
+  'alta-read-astm "$T/in/one-wavelength.astm" | alta-color --to xyz > /dev/null'
+expect_error "alta-color given wavelengths outside 360..830 nm" 65 alta-color \
+  "the wavelengths 900..1000 nm lie outside the CIE observer's 360..830 nm" \
+  'alta-read-astm "$T/in/infrared.astm" | alta-color --to xyz > /dev/null'
+expect_error "alta-color given an empty stream" 65 alta-color "empty" \
+  'alta-color --to xyz < "$T/in/empty" > /dev/null'
+# A constant spectrum over 360..830 nm: Y is the constant, and under D65
+# sRGB's grey (to the four decimals of the standard's matrix).
+expect_output "alta-color: a constant spectrum's luminance is the constant" "0.500000000" \
+  'alta-color --to luminance "$T/in/spectral.bin" | alta-write-text | grep -v "^#" | awk "{ printf \"%.9f\n\", \$4 }" | sort -u'
+expect_output "alta-color: a constant spectrum is grey in sRGB" "0.500 0.500 0.500" \
+  'alta-color --to rgb "$T/in/spectral.bin" | alta-write-text | grep -v "^#" | awk "{ printf \"%.3f %.3f %.3f\n\", \$4, \$5, \$6 }" | sort -u'
+expect_output "alta-color: the header says xyz and the illuminant" "values:          xyz, per-steradian
+metadata:        ILLUMINANT D65" \
+  'alta-color --to xyz "$T/in/spectral.bin" | alta-info | grep -E "^values:|ILLUMINANT"'
+expect_output "alta-color: rgb to xyz and back" "same" \
+  'alta-color --to rgb "$T/in/spectral.bin" > "$T/junk/rgb.bin" && alta-color --to xyz "$T/junk/rgb.bin" | alta-color --to rgb | alta-write-text | grep -v "^#" > "$T/junk/back.txt" && alta-write-text "$T/junk/rgb.bin" | grep -v "^#" | paste -d" " - "$T/junk/back.txt" | awk "{ for (i = 4; i <= 6; i++) { d = \$i - \$(i + 6); if (d < 0) d = -d; if (d > m) m = d } } END { print (m < 1e-14 ? \"same\" : \"off by \" m) }"'
+run 'alta-read-astm "$T/in/small.astm" | alta-color --to xyz > /dev/null'
+if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -q "^alta-color: warning: wavelengths up to 300 nm apart: between them the spectrum is taken as a straight line" "$T/err"; then
+  pass "alta-color warns of wavelengths far apart"
+else
+  fail "alta-color warns of wavelengths far apart" "exit status $rc, stderr:"
+  show_err
+fi
+run 'alta-read-astm "$T/in/narrow.astm" | alta-color --to xyz > /dev/null'
+if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -q "^alta-color: warning: the wavelengths cover 500..600 nm only: outside them the spectrum counts as zero" "$T/err"; then
+  pass "alta-color warns of a narrow range"
+else
+  fail "alta-color warns of a narrow range" "exit status $rc, stderr:"
+  show_err
+fi
+expect_ok "alta-color -q silences its warnings" \
+  'alta-read-astm "$T/in/narrow.astm" | alta-color -q --to xyz > /dev/null'
+run 'alta-color --to rgb "$T/in/spectral.bin" | alta-color --to xyz --illuminant E > /dev/null'
+if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -q "^alta-color: warning: --illuminant applies to spectral values only; these are rgb" "$T/err"; then
+  pass "alta-color warns that --illuminant does nothing to rgb values"
+else
+  fail "alta-color warns that --illuminant does nothing to rgb values" "exit status $rc, stderr:"
+  show_err
+fi
+run 'alta-color -v --to xyz "$T/in/spectral.bin" > /dev/null'
+if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+   grep -qF "alta-color: spectral values (48 wavelengths, 360..830 nm, steps up to 10 nm) converted to xyz; outside 360..830 nm the white's X, Y, Z lose 0%, 0%, 0%" "$T/err"; then
+  pass "alta-color -v says what it converted"
+else
+  fail "alta-color -v says what it converted" "exit status $rc, stderr:"
+  show_err
+fi
 
 # --- OpenEXR images ---------------------------------------------------------
 
@@ -1264,7 +1351,7 @@ expect_output "alta-clip --min -1e-3,-.5,-1 is accepted" "samples:         8100"
 # --- outputs --------------------------------------------------------------
 
 # The tools that write a stream (alta-fit a stream of models).
-for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm alta-reparam alta-clip alta-slice alta-eval alta-diff alta-fit; do
+for t in alta-read-text alta-read-merl alta-read-exr alta-read-astm alta-reparam alta-clip alta-color alta-slice alta-eval alta-diff alta-fit; do
   cmd=$(ok_cmd "$t")
   expect_error "binary stream refused on a terminal ($t)" 73 "$t" "refusing to write" "\$PTY $cmd"
   if [ -s "$T/out" ]; then
