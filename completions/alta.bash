@@ -50,7 +50,10 @@ _alta() {
     alta-read-rgl) opts="$common --values --valid --grid --resolution --min --max --cells" ;;
     alta-write-text) opts="$common --binary" ;;
     alta-albedo) opts="$common --theta --points --data --method" ;;
-    alta-interpolate) opts="$common --method -k --neighbours --power --distance-param --outside" ;;
+    alta-interpolate)
+      opts="$common --method -k --neighbours --power --distance-param --outside"
+      opts+=" --grid --resolution --min --max --cells"
+      ;;
     alta-moments) opts="$common --dims --order --resolution -k --neighbours --alta --json" ;;
     alta-reparam) opts="$common --to --list" ;;
     alta-clip) opts="$common --min --max --ymin --ymax" ;;

@@ -696,6 +696,10 @@ expect_output "bilinear on a MERL slice's grid, at its own positions, is itself"
   'alta-interpolate --method linear '"$GOLDS $GOLDS"' | alta-compare '"$GOLDS"' - | grep "^l2"'
 expect_saying "alta-interpolate -v says what it did" 'alta-interpolate -v "$T/in/tape.bin" "$T/in/tape.bin" > /dev/null' \
   "alta-interpolate: interpolated 7405 positions from 7405 samples (8 neighbours, power 2); 0 outside the source's reach dropped"
+expect_output "--grid: CEA's tape densified, no grid point outside its box" "samples:         25281" \
+  'alta-interpolate "$T/in/tape.bin" --grid ISOTROPIC_TL_TV_PROJ_DPHI --resolution 9,61,61 --min 0.2618,-1.5708,-1.5708 --max 1.0472,1.5708,1.5708 | alta-info | grep "^samples:"'
+expect_error "--grid with a stream of positions" 64 alta-interpolate "--grid interpolates on a grid: give no stream of positions" \
+  'alta-interpolate "$SMALL" "$SMALL" --grid merl'
 expect_error "an unknown --method" 64 alta-interpolate "--method is idw, linear or nearest, not 'cubic'" \
   'alta-interpolate --method cubic "$SMALL" "$SMALL"'
 expect_error "-k 0" 64 alta-interpolate "the number of neighbours must be 1 to 1024, not 0 (--neighbours)" \

@@ -1,7 +1,9 @@
 // alta-interpolate: the values of a measured dataset at the positions of a
 // stream, by inverse distance weighting of its nearest samples.
+#include "alta/cli/grid_options.h"
 #include "alta/cli/tool.h"
 #include "alta/error.h"
+#include "alta/filter/grid.h"
 #include "alta/filter/interpolate.h"
 #include "alta/io/number_format.h"
 #include "alta/stream/reader.h"
@@ -12,6 +14,7 @@ struct Options {
   std::string source, method = "idw", distance_param, outside = "drop";
   int neighbours = 8;
   double power = 2;
+  alta::cli::GridOptions grid;
 };
 
 alta::filter::InterpolationOptions interpolation_options(const Options& o) {
@@ -50,13 +53,24 @@ alta::stream::SampleCollector::Dataset read_source(const std::string& path) {
 
 void run(alta::cli::Tool& tool, const Options& o) {
   const auto options = interpolation_options(o);
-  if (o.source == "-" && tool.input_path() == "-")
+  if (o.source == "-" && tool.input_path() == "-" && o.grid.grid.empty())
     throw alta::UsageError("both the source and the positions are standard input; name a file");
   const auto source = read_source(o.source);
   const alta::filter::Interpolant interpolant(source.header, source.samples, options);
   alta::filter::InterpolatingFilter filter(interpolant, tool.output());
-  if (alta::stream::copy_datasets(tool.input_stream(), filter) == 0)
+  if (o.grid.wanted()) {
+    if (tool.input_path() != "-")
+      throw alta::UsageError("--grid interpolates on a grid: give no stream of positions");
+    alta::stream::Header base;
+    base.dim_out = interpolant.channels();
+    base.metadata = source.header.metadata;
+    alta::filter::write_grid(
+        alta::filter::grid_spec({o.grid.grid, o.grid.resolution_list(), o.grid.min_list(),
+                                 o.grid.max_list(), o.grid.cells}),
+        base, filter);
+  } else if (alta::stream::copy_datasets(tool.input_stream(), filter) == 0) {
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
+  }
   const std::string how =
       o.method != "idw"
           ? o.method + " on the source's grid"
@@ -94,7 +108,12 @@ int main(int argc, char** argv) {
                  "Positions below the horizon or outside the box of the source's samples: "
                  "drop (default), nearest (the nearest sample's value) or zero")
       ->type_name("drop|nearest|zero");
+  o.grid.add_to(app, "Interpolate on a grid instead of a stream's positions");
   tool.set_field_names({{"neighbours", "--neighbours"},
+                        {"grid", "--grid"},
+                        {"resolution", "--resolution"},
+                        {"min", "--min"},
+                        {"max", "--max"},
                         {"method", "--method"},
                         {"power", "--power"},
                         {"distance_parametrization", "--distance-param"}});

@@ -1,5 +1,6 @@
 // alta-read-rgl: an RGL/EPFL tensor file (.bsdf) as an alta stream: its
 // measured samples, or the BSDF evaluated on a grid.
+#include "alta/cli/grid_options.h"
 #include "alta/cli/tool.h"
 #include "alta/error.h"
 #include "alta/filter/grid.h"
@@ -12,8 +13,7 @@ using alta::io::RglValues;
 
 struct Options {
   std::string values = "auto", valid = "auto";
-  std::string grid, resolution, min, max;
-  bool cells = false;
+  alta::cli::GridOptions grid;
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -27,17 +27,7 @@ void add_options(CLI::App& app, Options& o) {
                  "as-is, inverted (bits set where invalid), or ignore")
       ->check(CLI::IsMember({"auto", "as-is", "inverted", "ignore"}))
       ->type_name("HOW");
-  app.add_option("--grid", o.grid,
-                 "Evaluate on a grid instead: 'merl' (MERL's bins above the horizon, for "
-                 "alta-write-merl) or a parametrization name")
-      ->type_name("NAME");
-  app.add_option("--resolution", o.resolution, "Grid points per coordinate, e.g. 90,90")
-      ->type_name("N,...");
-  app.add_option("--min", o.min, "Grid's first point")->type_name("X,...");
-  app.add_option("--max", o.max, "Grid's last point")->type_name("X,...");
-  app.add_flag("--cells", o.cells,
-               "--min and --max are the edges of the grid's cells, each point the centre of "
-               "its cell (the default of 2-D grids without --min and --max)");
+  o.grid.add_to(app, "Evaluate on a grid instead");
 }
 
 RglValues values_of(const std::string& s) {
@@ -48,9 +38,7 @@ RglValues values_of(const std::string& s) {
 }
 
 void run(alta::cli::Tool& tool, const Options& o) {
-  if (o.grid.empty()) {
-    if (!o.resolution.empty() || !o.min.empty() || !o.max.empty() || o.cells)
-      throw alta::UsageError("--resolution, --min, --max and --cells describe a --grid");
+  if (!o.grid.wanted()) {
     alta::io::RglReadOptions options;
     options.values = values_of(o.values);
     options.valid = o.valid == "as-is"      ? RglValidMask::kAsIs
@@ -77,16 +65,8 @@ void run(alta::cli::Tool& tool, const Options& o) {
     return;
   }
   if (o.valid != "auto") throw alta::UsageError("--valid reads the measured samples, not a --grid");
-  alta::filter::GridRequest request{o.grid, {}, {}, {}, o.cells};
-  // An option not given is an empty list, for grid_spec to judge.
-  const auto list = [](const char* flag, const std::string& text) {
-    return text.empty() ? std::vector<double>{} : alta::cli::parse_number_list(flag, text);
-  };
-  for (double r : list("--resolution", o.resolution))
-    request.resolution.push_back(static_cast<int>(r));
-  request.min = list("--min", o.min);
-  request.max = list("--max", o.max);
-  const auto grid = alta::filter::grid_spec(request);
+  const auto grid = alta::filter::grid_spec(
+      {o.grid.grid, o.grid.resolution_list(), o.grid.min_list(), o.grid.max_list(), o.grid.cells});
   const auto file = alta::io::TensorFile::read(tool.input_path());
   const alta::io::RglBsdf bsdf(file, values_of(o.values));
   tool.verbose("read '" + bsdf.description() +

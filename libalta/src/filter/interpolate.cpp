@@ -312,7 +312,7 @@ void Interpolant::evaluate(Parametrization p, int dim, const double* positions, 
     bool outside = below[i] && !m.holds_below;
     for (int c = 0; c < m.dim && !outside; ++c) {
       const auto cc = static_cast<std::size_t>(c);
-      const double slack = 1e-9 * std::max(m.hi[cc] - m.lo[cc], 1.0);
+      const double slack = 1e-4 * std::max(m.hi[cc] - m.lo[cc], 1e-300);
       outside = x[c] < m.lo[cc] - slack || x[c] > m.hi[cc] + slack;
     }
     double* out = values + i * channels;

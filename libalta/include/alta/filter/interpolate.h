@@ -22,9 +22,10 @@
 //
 // Positions outside the source's reach, below the horizon (either
 // direction under the surface, when no sample of the source is) or outside
-// the box its samples span in the distance coordinates (by more than 1e-9
-// of the box's size), are treated as the options say: dropped (the
-// default), given the nearest sample's value, or zero.
+// the box its samples span in the distance coordinates (by more than 1e-4
+// of the box's size: a grid's ends typed to four decimals are inside), are
+// treated as the options say: dropped (the default), given the nearest
+// sample's value, or zero.
 #pragma once
 
 #include <cstddef>
