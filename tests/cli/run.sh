@@ -725,6 +725,10 @@ expect_error "--alta on data that is not a slice" 65 alta-moments "ALTA's data2m
 
 expect_output "lambert's albedo is kd at every incidence" "        0     0.1     0.2     0.3" \
   'alta-albedo --theta 0 --points 8 "$LAMBERT" | sed -n 2p | sed "s/  *[0-9.e-]*e-1[0-9]//g"'
+printf '%s' '{"model": {"channels": 1, "terms": [{"factors": [{"type": "lambert", "parameters": [{"name": "kd", "values": [0.9]}]}]}, {"factors": [{"type": "beckmann", "parameters": [{"name": "ks", "values": [0.5]}, {"name": "alpha", "values": [0.3]}]}]}]}}' >"$T/in/bright.json"
+expect_saying "alta-fit -v warns of a fit that creates energy" \
+  'alta-eval "$T/in/bright.json" "$T/in/gold.bin" | alta-fit -v -m "lambert + beckmann" > /dev/null' \
+  "alta-fit: warning: the fitted model's channel 0 reflects more light than it receives at theta_i = 0, 10, 20, 30, 40, 50, 60 degrees (up to 1.323 of it; see alta-albedo)"
 expect_error "an incidence of 90 degrees" 64 alta-albedo "an incidence angle of 90 degrees; they lie in [0, 90) (--theta)" \
   'alta-albedo --theta 90 "$LAMBERT"'
 expect_error "a stream given as a model" 65 alta-albedo "" 'alta-albedo "$SMALL"'

@@ -63,13 +63,7 @@ void run(alta::cli::Tool& tool, const Options& o) {
         },
         f.channels(), options);
   } else {
-    const auto model = alta::model::read_model(o.file);
-    model.check_reachable_from(Parametrization::kSphericalTlPlTvPv, 4);
-    a = alta::stats::albedo(
-        [&](const double* x, std::size_t n, double* out) {
-          model.evaluate(Parametrization::kSphericalTlPlTvPv, 4, x, n, out);
-        },
-        model.channels(), options);
+    a = alta::stats::albedo(alta::model::read_model(o.file), options);
   }
   alta::io::FdWriter out(tool.output_fd());
   out.write(alta::stats::format_albedo(a));

@@ -106,6 +106,8 @@ void run(alta::cli::Tool& tool, Options& o) {
   auto model = alta::fit::fit(input, o.request, hooks);
   tool.clear_progress();
   for (const auto& line : alta::fit::report(model)) tool.verbose(line);
+  if (tool.verbosity() > 0)
+    for (const auto& line : alta::fit::energy_warnings(model)) warn(line);
   alta::model::write_model(model, out);
   alta::fit::conclude(model.fit_summary(), o.require_convergence, warn);
 }

@@ -1,11 +1,14 @@
 #include "alta/fit/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <utility>
 
 #include "alta/error.h"
 #include "alta/io/number_format.h"
+#include "alta/stats/albedo.h"
 
 namespace alta::fit {
 
@@ -32,6 +35,36 @@ std::vector<std::string> report(const model::Model& model) {
   for (std::size_t i = 0; i < names.size(); ++i)
     lines.push_back("  " + names[i] + " = " + io::format_double(x[i]));
   return lines;
+}
+
+std::vector<std::string> energy_warnings(const model::Model& model) {
+  stats::AlbedoOptions o;
+  for (int d = 0; d <= 80; d += 10) o.theta_i.push_back(d * std::numbers::pi / 180);
+  o.points = 32;
+  stats::Albedo a;
+  try {
+    a = stats::albedo(model, o);
+  } catch (const DataError&) {
+    return {};  // not a model of directions: no albedo to speak of
+  }
+  // One line per channel: the incidences where it creates energy, and the most.
+  std::vector<std::string> out;
+  for (std::size_t c = 0; c < static_cast<std::size_t>(a.channels); ++c) {
+    std::string where;
+    double most = 0;
+    for (std::size_t k = 0; k < a.theta_i.size(); ++k) {
+      if (!(a.rho[k][c] - a.error[k][c] > 1)) continue;
+      where += (where.empty() ? "" : ", ") +
+               io::format_double(std::round(a.theta_i[k] * 180 / std::numbers::pi));
+      most = std::max(most, a.rho[k][c]);
+    }
+    if (!where.empty())
+      out.push_back("the fitted model's channel " + std::to_string(c) +
+                    " reflects more light than it receives at theta_i = " + where +
+                    " degrees (up to " + io::format_double(std::round(most * 1000) / 1000) +
+                    " of it; see alta-albedo)");
+  }
+  return out;
 }
 
 std::function<void(const FitProgress&)> progress_line(

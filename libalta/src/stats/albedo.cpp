@@ -109,6 +109,14 @@ Albedo albedo(const BrdfValues& f, int channels, const AlbedoOptions& o) {
   return a;
 }
 
+Albedo albedo(const model::Model& model, const AlbedoOptions& o) {
+  const auto p = param::Parametrization::kSphericalTlPlTvPv;
+  model.check_reachable_from(p, 4);
+  return albedo(
+      [&](const double* x, std::size_t n, double* out) { model.evaluate(p, 4, x, n, out); },
+      model.channels(), o);
+}
+
 std::string format_albedo(const Albedo& a) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> head = {"theta_i"};

@@ -19,6 +19,12 @@ using model::FitSummary;
 // ..."), then one line per free parameter ("  beckmann.alpha = 0.12").
 std::vector<std::string> report(const model::Model& model);
 
+// Where the fitted model reflects more light than it receives (its
+// directional albedo above 1 at an incidence of 0, 10, ..., 80 degrees, by
+// more than the quadrature's error estimate), a line each; none for a model
+// that cannot be evaluated from directions. alta-fit -v warns of them.
+std::vector<std::string> energy_warnings(const model::Model& model);
+
 // A FitHooks::progress that shows "start 2/4, iteration 12, cost 0.0352,
 // 1.2 s" (without "start" for one) through show: whenever a start begins,
 // and otherwise only when due() says a redraw is due, so that the text is

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "alta/model/model.h"
+
 namespace alta::stats {
 
 // The BRDF's values at n direction pairs given in SPHERICAL_TL_PL_TV_PV
@@ -47,6 +49,9 @@ struct Albedo {
 // The white-sky albedo is integrated over the incident hemisphere by its
 // own Gauss-Legendre rule in cos(theta_i), whatever the sweep.
 Albedo albedo(const BrdfValues& f, int channels, const AlbedoOptions& options);
+// The same of a model, evaluated through SPHERICAL_TL_PL_TV_PV. Throws
+// DataError when the model cannot be evaluated from directions.
+Albedo albedo(const model::Model& model, const AlbedoOptions& options);
 
 // An aligned table (theta_i in degrees, rho and its error per channel),
 // then the white-sky albedo; and a line per angle and channel where rho
