@@ -106,6 +106,22 @@ alta-read-text $DATA/retro-gray-tape.dat | alta-write-text --binary > retro.bin.
 alta-read-text retro.bin.alta | alta-write-text > retro.txt.alta
 alta-read-text $DATA/retro-gray-tape.dat | alta-fit --fitter rational-ls --np 10 --nq 10 -v > retro-rational.model
 alta-read-text $DATA/retro-gray-tape.dat | alta-fit --fitter rational-ls --np 10 --nq 10 --allow-poles > retro-poles.model'
+# The README's interpolation, moments and albedo.
+run_in "$W" readme/interpolate '
+alta-read-text $DATA/retro-gray-tape.dat > retro.stream
+alta-interpolate retro.stream --grid ISOTROPIC_TL_TV_PROJ_DPHI --resolution 9,61,61 \
+  --min 0.2618,-1.5708,-1.5708 --max 1.0472,1.5708,1.5708 > retro-dense.stream
+alta-info retro-dense.stream
+alta-read-text $DATA/gold-metallic-paint.alta > gold.stream
+alta-interpolate --method linear gold.stream retro-dense.stream | alta-info
+alta-moments --order 3 gold.stream
+alta-moments --order 2 --json retro.stream'
+run_in "$W" readme/albedo '
+alta-albedo --theta 0:10:80 gold.model'
+if [ -d "$ROOT/shared" ]; then
+  run_in "$W" readme/moments-alta '
+alta-read-exr --keep-invalid $SHARED/alta/data-example-01.exr | alta-moments --alta --order 3'
+fi
 run_in "$W" readme/fitters '
 alta-read-text $DATA/gold-metallic-paint.alta > gold.stream
 for f in ceres eigen nlopt ipopt; do
