@@ -161,8 +161,8 @@ expect_output() {
   fi
 }
 
-# expect_saying NAME SNIPPET LINE...: exit 0, and stderr holds every LINE
-# (each a whole line, as the tool prints a warning or a -v line).
+# expect_saying NAME SNIPPET LINE...: exit 0, and stderr is the LINEs, in
+# any order, and nothing else (warnings and -v lines as the tool prints them).
 expect_saying() {
   local name=$1 snippet=$2 line
   shift 2
@@ -172,6 +172,8 @@ expect_saying() {
   for line in "$@"; do
     [ -n "$problem" ] || grep -qxF -- "$line" "$T/err" || problem="stderr lacks the line '$line'"
   done
+  [ -n "$problem" ] || [ "$(wc -l <"$T/err")" -eq $# ] ||
+    problem="stderr has $(wc -l <"$T/err") lines, not $#"
   if [ -z "$problem" ]; then
     pass "$name"
   else
@@ -726,12 +728,13 @@ expect_error "--alta on data that is not a slice" 65 alta-moments "ALTA's data2m
 expect_output "lambert's albedo is kd at every incidence" "        0     0.1     0.2     0.3" \
   'alta-albedo --theta 0 --points 8 "$LAMBERT" | sed -n 2p | sed "s/  *[0-9.e-]*e-1[0-9]//g"'
 printf '%s' '{"model": {"channels": 1, "terms": [{"factors": [{"type": "lambert", "parameters": [{"name": "kd", "values": [0.9]}]}]}, {"factors": [{"type": "beckmann", "parameters": [{"name": "ks", "values": [0.5]}, {"name": "alpha", "values": [0.3]}]}]}]}}' >"$T/in/bright.json"
-expect_saying "alta-fit -v warns of a fit that creates energy" \
-  'alta-eval "$T/in/bright.json" "$T/in/gold.bin" | alta-fit -v -m "lambert + beckmann" > /dev/null' \
-  "alta-fit: warning: the fitted model's channel 0 reflects more light than it receives at theta_i = 0, 10, 20, 30, 40, 50, 60 degrees (up to 1.323 of it; see alta-albedo)"
+expect_output "alta-fit -v warns of a fit that creates energy" \
+  "alta-fit: warning: the fitted model's channel 0 reflects more light than it receives at theta_i = 0, 10, 20, 30, 40, 50, 60 degrees (up to 1.323 of it; see alta-albedo)" \
+  'alta-eval "$T/in/bright.json" "$T/in/gold.bin" | alta-fit -v -m "lambert + beckmann" 2>&1 >/dev/null | grep warning'
 expect_error "an incidence of 90 degrees" 64 alta-albedo "an incidence angle of 90 degrees; they lie in [0, 90) (--theta)" \
   'alta-albedo --theta 90 "$LAMBERT"'
 expect_error "a stream given as a model" 65 alta-albedo "" 'alta-albedo "$SMALL"'
+
 # --- RGL tensor files -------------------------------------------------------
 
 # The valid mask of small.bsdf is its last 12 bytes (3 incident directions x
@@ -748,14 +751,9 @@ expect_output "RGL luminance on request" "dimensions:      4 -> 1" \
   'alta-read-rgl --values luminance "$T/in/small.bsdf" | alta-info | grep "^dimensions:"'
 expect_output "RGL on the MERL grid" "parametrization: RUSIN_TH_TD_PD" \
   'alta-read-rgl --grid merl "$T/in/aniso.bsdf" | alta-info | grep "^parametrization:"'
-run 'alta-read-rgl -v "$T/in/small.bsdf" > /dev/null'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -qF "valid mask read inverted (bits agreeing: 0 as is, 96 inverted)" "$T/err"; then
-  pass "alta-read-rgl -v says how it read the mask"
-else
-  fail "alta-read-rgl -v says how it read the mask" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "alta-read-rgl -v says how it read the mask" \
+  'alta-read-rgl -v "$T/in/small.bsdf" > /dev/null' \
+  "alta-read-rgl: read 'synthetic': 3 incident directions x 8 x 4 grid points; wrote 56 samples, dropped 40 below the horizon and 0 masked; valid mask read inverted (bits agreeing: 0 as is, 96 inverted)"
 expect_error "RGL file cut short" 65 alta-read-rgl \
   "truncated tensor file? $T/in/cut.bsdf: field 9 of 11 'rgb'" 'alta-read-rgl "$T/in/cut.bsdf" > /dev/null'
 expect_error "RGL file with another magic" 65 alta-read-rgl "is not a tensor file" \
@@ -823,53 +821,28 @@ metadata:        ILLUMINANT D65" \
   'alta-color --to xyz "$T/in/spectral.bin" | alta-info | grep -E "^values:|ILLUMINANT"'
 expect_output "alta-color: rgb to xyz and back" "same" \
   'alta-color --to rgb "$T/in/spectral.bin" > "$T/junk/rgb.bin" && alta-color --to xyz "$T/junk/rgb.bin" | alta-color --to rgb | alta-write-text | grep -v "^#" > "$T/junk/back.txt" && alta-write-text "$T/junk/rgb.bin" | grep -v "^#" | paste -d" " - "$T/junk/back.txt" | awk "{ for (i = 4; i <= 6; i++) { d = \$i - \$(i + 6); if (d < 0) d = -d; if (d > m) m = d } } END { print (m < 1e-14 ? \"same\" : \"off by \" m) }"'
-run 'alta-read-astm "$T/in/small.astm" | alta-color --to xyz > /dev/null'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -q "^alta-color: warning: wavelengths up to 300 nm apart: between them the spectrum is taken as a straight line" "$T/err"; then
-  pass "alta-color warns of wavelengths far apart"
-else
-  fail "alta-color warns of wavelengths far apart" "exit status $rc, stderr:"
-  show_err
-fi
-run 'alta-read-astm "$T/in/narrow.astm" | alta-color --to xyz > /dev/null'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -q "^alta-color: warning: the wavelengths cover 500..600 nm only: outside them the spectrum counts as zero" "$T/err"; then
-  pass "alta-color warns of a narrow range"
-else
-  fail "alta-color warns of a narrow range" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "alta-color warns of wavelengths far apart" \
+  'alta-read-astm "$T/in/small.astm" | alta-color --to xyz > /dev/null' \
+  "alta-color: warning: wavelengths up to 300 nm apart: between them the spectrum is taken as a straight line, a rough guess for a colour"
+expect_saying "alta-color warns of a narrow range" \
+  'alta-read-astm "$T/in/narrow.astm" | alta-color --to xyz > /dev/null' \
+  "alta-color: warning: the wavelengths cover 500..600 nm only: outside them the spectrum counts as zero, which takes 54%, 23%, 96% of the white's X, Y, Z away"
 expect_ok "alta-color -q silences its warnings" \
   'alta-read-astm "$T/in/narrow.astm" | alta-color -q --to xyz > /dev/null'
-run 'alta-color --to rgb "$T/in/spectral.bin" | alta-color --to xyz --illuminant E > /dev/null'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -q "^alta-color: warning: --illuminant applies to spectral values only; these are rgb" "$T/err"; then
-  pass "alta-color warns that --illuminant does nothing to rgb values"
-else
-  fail "alta-color warns that --illuminant does nothing to rgb values" "exit status $rc, stderr:"
-  show_err
-fi
-run 'alta-color -v --to xyz "$T/in/spectral.bin" > /dev/null'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -qF "alta-color: spectral values (48 wavelengths, 360..830 nm, steps up to 10 nm) converted to xyz; outside 360..830 nm the white's X, Y, Z lose 0%, 0%, 0%" "$T/err"; then
-  pass "alta-color -v says what it converted"
-else
-  fail "alta-color -v says what it converted" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "alta-color warns that --illuminant does nothing to rgb values" \
+  'alta-color --to rgb "$T/in/spectral.bin" | alta-color --to xyz --illuminant E > /dev/null' \
+  "alta-color: warning: --illuminant applies to spectral values only; these are rgb"
+expect_saying "alta-color -v says what it converted" \
+  'alta-color -v --to xyz "$T/in/spectral.bin" > /dev/null' \
+  "alta-color: spectral values (48 wavelengths, 360..830 nm, steps up to 10 nm) converted to xyz; outside 360..830 nm the white's X, Y, Z lose 0%, 0%, 0%"
 
 # --- OpenEXR images ---------------------------------------------------------
 
 expect_output "a foreign image reads in ALTA's layout" "samples:         13" \
   'alta-read-exr "$T/in/rgba.exr" | alta-info | grep "^samples:"'
-run 'alta-read-exr -v "$T/in/rgba.exr" > /dev/null'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -qF "alta-read-exr: read 4 x 4 pixels (R, G, B) as STARK_2D, kept 13, dropped 3 outside" "$T/err"; then
-  pass "-v counts the pixels dropped outside the range"
-else
-  fail "-v counts the pixels dropped outside the range" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "-v counts the pixels dropped outside the range" \
+  'alta-read-exr -v "$T/in/rgba.exr" > /dev/null' \
+  "alta-read-exr: read 4 x 4 pixels (R, G, B) as STARK_2D, kept 13, dropped 3 outside STARK_2D's range (x0, x1 >= 0 and x0^2 + x1^2 <= 1)"
 expect_output "a tiled image reads" "samples:         13" \
   'alta-read-exr "$T/in/tiled.exr" | alta-info | grep "^samples:"'
 expect_output "an image from a pipe" "samples:         13" \
@@ -972,28 +945,18 @@ expect_error "--fill beyond half" 64 alta-write-exr "(--fill) is beyond the rang
   'alta-write-exr --fill 1e6 "$T/in/slice.bin" > "$T/junk/x.exr"'
 expect_error "--param of 3 coordinates (writer)" 64 alta-write-exr "RUSIN_TH_TD_PD (--param) has 3" \
   'alta-write-exr --param RUSIN_TH_TD_PD "$T/in/slice.bin" > "$T/junk/x.exr"'
-run 'alta-write-exr --compression dwaa "$T/in/slice.bin" > "$T/junk/x.exr"'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -q "^alta-write-exr: warning: the compression dwaa is lossy" "$T/err"; then
-  pass "a lossy compression is told"
-else
-  fail "a lossy compression is told" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "a lossy compression is told" \
+  'alta-write-exr --compression dwaa "$T/in/slice.bin" > "$T/junk/x.exr"' \
+  "alta-write-exr: warning: the compression dwaa is lossy: the pixels do not read back exactly"
 
 # --- PNG pictures ---------------------------------------------------------
 
 P="$T/junk/x.png"
 export P
 expect_ok "a slice's picture" 'alta-write-png "$T/in/slice.bin" > "$P"'
-run 'grep -v "^0.75 0.25" "$T/in/grid.alta" | alta-read-text | alta-write-png -v > "$P"'
-if [ "$rc" -eq 0 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
-   grep -qF "1 pixels without a sample" "$T/err"; then
-  pass "a pixel without a sample is drawn, and counted by -v"
-else
-  fail "a pixel without a sample is drawn, and counted by -v" "exit status $rc, stderr:"
-  show_err
-fi
+expect_saying "a pixel without a sample is drawn, and counted by -v" \
+  'grep -v "^0.75 0.25" "$T/in/grid.alta" | alta-read-text | alta-write-png -v > "$P"' \
+  "alta-write-png: wrote a 334 x 280 picture of 2 x 2 pixels (ALTA's layout of STARK_2D), each 128 x 128: the viridis colour map of the value from 1 to 4; 1 pixels without a sample, 0 values below the range and 0 above it clamped"
 expect_error "PNG writer given 3-D data" 65 alta-write-png "has 3 (ISOTROPIC_TV_TL_DPHI)" \
   'alta-write-png "$SMALL" > "$P"'
 expect_error "PNG writer given 1-D data" 65 alta-write-png "this one has 1" \
