@@ -406,8 +406,7 @@ AstmReadSummary read_astm(const std::string& path, stream::SampleSink& sink,
   h.units = param::Units::kPerSteradian;
   h.dim_out = l.values;
   h.wavelengths = l.wavelengths;
-  std::string stem = path == "-" ? std::string("stdin") : path.substr(path.rfind('/') + 1);
-  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
+  const std::string stem = file_stem(path);
   h.metadata.push_back({"SAMPLE", "\"" + p.sample_name.value_or(stem) + "\""});
   h.metadata.push_back(
       {"ORIGIN", "\"ASTM E1392 file " + (path == "-" ? std::string("stdin") : path) + "\""});

@@ -501,8 +501,7 @@ ImageDescription describe_foreign_image(const Imf::Header& h, const std::string&
                     all);
   }
   hd.dim_out = static_cast<int>(d.channels.size());
-  std::string stem = path == "-" ? std::string("stdin") : path.substr(path.rfind('/') + 1);
-  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
+  const std::string stem = file_stem(path);
   hd.metadata.push_back({"SAMPLE", "\"" + stem + "\""});
   hd.metadata.push_back(
       {"ORIGIN", "\"OpenEXR image " + (path == "-" ? std::string("stdin") : path) + "\""});

@@ -11,6 +11,12 @@
 
 namespace alta::io {
 
+std::string file_stem(const std::string& path) {
+  std::string stem = path == "-" ? std::string("stdin") : path.substr(path.rfind('/') + 1);
+  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
+  return stem;
+}
+
 // The buffer starts at 64 KiB, and doubles only for a line longer than
 // itself (fill()): reading a small file, or a model file's first bytes,
 // does not cost the zeroing of a large buffer, and a large file is still

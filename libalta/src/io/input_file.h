@@ -9,6 +9,10 @@
 
 namespace alta::io {
 
+// The file's name without its directory and last extension ("stdin" for
+// "-"): the SAMPLE a reader names a dataset after when its file says none.
+std::string file_stem(const std::string& path);
+
 class InputFile {
  public:
   // path "-" is standard input. Throws NoInputError.

@@ -96,8 +96,7 @@ MerlReadSummary read_merl(const std::string& path, stream::SampleSink& sink,
   h.output_kind = param::OutputKind::kRgb;
   h.units = param::Units::kPerSteradian;
   h.dim_out = 3;
-  std::string stem = path == "-" ? std::string("stdin") : path.substr(path.rfind('/') + 1);
-  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
+  const std::string stem = file_stem(path);
   h.metadata.push_back({"SAMPLE", "\"" + stem + "\""});
   h.metadata.push_back(
       {"ORIGIN", "\"MERL BRDF binary " + (path == "-" ? std::string("stdin") : path) + "\""});

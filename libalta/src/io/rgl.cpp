@@ -7,6 +7,7 @@
 
 #include "alta/error.h"
 #include "alta/io/number_format.h"
+#include "io/input_file.h"
 
 namespace alta::io {
 namespace {
@@ -537,8 +538,7 @@ stream::Header rgl_header(const RglBsdf& f, const std::string& path) {
   h.units = param::Units::kPerSteradian;
   h.dim_out = f.channels();
   h.wavelengths = f.wavelengths();
-  std::string stem = path == "-" ? std::string("stdin") : path.substr(path.rfind('/') + 1);
-  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
+  const std::string stem = file_stem(path);
   h.metadata.push_back({"SAMPLE", "\"" + stem + "\""});
   if (!f.description().empty())
     h.metadata.push_back({"DESCRIPTION", "\"" + f.description() + "\""});

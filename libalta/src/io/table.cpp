@@ -299,12 +299,6 @@ bool selected(const Fields& f, const Resolved& r) {
   return true;
 }
 
-std::string file_stem(const std::string& path) {
-  std::string stem = path == "-" ? std::string("stdin") : path.substr(path.rfind('/') + 1);
-  if (auto dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
-  return stem;
-}
-
 // A wavelength from a column name: "400", "400nm", "400 nm".
 std::optional<double> wavelength_of_name(std::string_view name) {
   name = trim_blanks(name);

@@ -116,11 +116,13 @@ class Accumulator {
         indices_(indices),
         channels_(static_cast<std::size_t>(channels)),
         mu0_(channels_, 0.0),
-        sums_(indices.size() * channels_, 0.0) {}
+        sums_(indices.size() * channels_, 0.0),
+        powers_(dims.size() * 5, 1.0) {}
 
   // One node: its coordinates, its weight, its values.
   void add(const double* x, double weight, const double* values) {
-    std::vector<double> powers(dims_.size() * 5, 1.0);
+    // x^0 .. x^4 of each chosen coordinate; the zeroth powers stay 1.
+    auto& powers = powers_;
     for (std::size_t k = 0; k < dims_.size(); ++k)
       for (int e = 1; e <= 4; ++e)
         powers[k * 5 + static_cast<std::size_t>(e)] =
@@ -165,6 +167,7 @@ class Accumulator {
   std::vector<std::vector<int>> indices_;
   std::size_t channels_;
   std::vector<double> mu0_, sums_;
+  std::vector<double> powers_;  // one node's powers, reused from node to node
 };
 
 // Visits every node of a grid of axes (row-major, the last coordinate
