@@ -364,6 +364,13 @@ void InterpolatingFilter::append(const stream::SampleView& v) {
   const auto channels = static_cast<std::size_t>(interpolant_.channels());
   values_.resize(v.count * channels);
   interpolant_.evaluate(param_, v.dim_in, v.inputs.data(), v.count, values_.data(), kept_flags_);
+  if (std::find(kept_flags_.begin(), kept_flags_.end(), 0) == kept_flags_.end()) {
+    // Every position kept (the usual case): the block's own inputs go on.
+    kept_ += v.count;
+    if (v.count)
+      next_.append({v.count, v.dim_in, static_cast<int>(channels), v.inputs, values_, {}, {}});
+    return;
+  }
   // Kept samples moved to the front, in order.
   inputs_.clear();
   std::size_t n = 0;
