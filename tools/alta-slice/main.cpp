@@ -18,9 +18,10 @@ struct Options {
 
 std::string names_of(alta::param::Parametrization p, const std::vector<int>& which) {
   std::string s;
-  for (int k : which)
-    s += (s.empty() ? "" : ",") +
-         std::string(alta::param::coordinates(p)[static_cast<std::size_t>(k)].name);
+  for (int k : which) {
+    if (!s.empty()) s += ',';
+    s += alta::param::coordinates(p)[static_cast<std::size_t>(k)].name;
+  }
   return s;
 }
 

@@ -22,7 +22,16 @@ using FieldNames = std::map<std::string, std::string, std::less<>>;
 
 // The mark of a field's name inside a message (two control characters
 // around the name, which no message holds otherwise).
-inline std::string field(std::string_view name) { return "\x1e" + std::string(name) + "\x1f"; }
+// (Built by appending: GCC 12 warns, wrongly, of overlapping copies in the
+// concatenation of a literal and a temporary.)
+inline std::string field(std::string_view name) {
+  std::string s;
+  s.reserve(name.size() + 2);
+  s += '\x1e';
+  s += name;
+  s += '\x1f';
+  return s;
+}
 
 // text with every field mark replaced by the field's name in names, or by
 // the field's own name where names has none.

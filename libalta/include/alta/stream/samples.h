@@ -57,8 +57,7 @@ class SampleBlock {
     }
   }
   // Appends one sample; lower and upper are ignored without bounds.
-  void push_back(const double* in, const double* val, const double* lo = nullptr,
-                 const double* up = nullptr) {
+  void push_back(const double* in, const double* val, const double* lo, const double* up) {
     inputs_.insert(inputs_.end(), in, in + dim_in_);
     values_.insert(values_.end(), val, val + dim_out_);
     if (bounds_) {
@@ -66,6 +65,9 @@ class SampleBlock {
       upper_.insert(upper_.end(), up, up + dim_out_);
     }
   }
+  // Appends one sample of its value alone: in a block with bounds, the
+  // value is its own lower and upper bound.
+  void push_back(const double* in, const double* val) { push_back(in, val, val, val); }
 
   // Appends every sample of v, whose dimensions must match.
   void append(const SampleView& v) {
