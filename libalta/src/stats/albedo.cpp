@@ -7,8 +7,12 @@
 
 #include "alta/error.h"
 #include "alta/io/number_format.h"
+#include "quadrature.h"
+#include "text_table.h"
 
 namespace alta::stats {
+
+using detail::gauss_legendre;
 
 void AlbedoOptions::validate() const {
   if (theta_i.empty()) throw UsageError("no incidence angle (" + field("theta_i") + ")");
@@ -22,31 +26,6 @@ void AlbedoOptions::validate() const {
 }
 
 namespace {
-
-// Gauss-Legendre nodes and weights on [0, 1], by Newton's method on the
-// Legendre polynomial from the Chebyshev-like first guesses.
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(static_cast<std::size_t>(n), 0);
-  w.assign(static_cast<std::size_t>(n), 0);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      if (n == 1) p0 = 1;
-      dp = n * (z * p1 - p0) / (z * z - 1);
-      const double step = p1 / dp;
-      z -= step;
-      if (std::abs(step) < 1e-16) break;
-    }
-    x[static_cast<std::size_t>(i)] = 0.5 * (1 - z);                // onto [0, 1]
-    w[static_cast<std::size_t>(i)] = 1 / ((1 - z * z) * dp * dp);  // 2/((1-z^2)p'^2) / 2
-  }
-}
 
 // rho at one incidence for every channel, with n points per coordinate.
 std::vector<double> rho_at(const BrdfValues& f, int channels, double theta_i, int n) {
@@ -145,17 +124,7 @@ std::string format_albedo(const Albedo& a) {
     white.push_back(buf);
   }
   rows.push_back(white);
-  std::vector<std::size_t> width(head.size(), 0);
-  for (const auto& r : rows)
-    for (std::size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
-  std::string out;
-  for (const auto& r : rows) {
-    std::string line;
-    for (std::size_t c = 0; c < r.size(); ++c)
-      line += (c ? "  " : "") + std::string(width[c] - r[c].size(), ' ') + r[c];
-    out += line + "\n";
-  }
-  return out;
+  return detail::aligned_table(rows, false);
 }
 
 std::vector<std::string> energy_warnings(const Albedo& a) {
