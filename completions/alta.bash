@@ -1,8 +1,9 @@
 # bash completion for alta's tools.
 #
 # Each tool's options, as its --help lists them; parametrization names after
-# --to (and those of 2 coordinates after --param), from 'alta-reparam --list'; metric and fitter names after --metric
-# and --fitter; file names for inputs, models and -o.
+# --to and --param (those of 2 coordinates for the image tools), from
+# 'alta-reparam --list'; metric and fitter names after --metric and
+# --fitter; file names for inputs, models and -o.
 # tests/cli/docs.sh checks that every option of every tool is here.
 #
 # bash-completion loads completions by command name: install this file (or a
@@ -54,7 +55,10 @@ _alta() {
       opts="$common --method -k --neighbours --power --distance-param --outside"
       opts+=" --grid --resolution --min --max --cells"
       ;;
-    alta-moments) opts="$common --dims --order --resolution -k --neighbours --alta --json" ;;
+    alta-moments)
+      opts="$common --dims --order --resolution -k --neighbours --alta --measure --model --param"
+      opts+=" --min --max --points --json"
+      ;;
     alta-reparam) opts="$common --to --list" ;;
     alta-clip) opts="$common --min --max --ymin --ymax" ;;
     alta-color) opts="$common --to --illuminant" ;;
@@ -84,8 +88,10 @@ _alta() {
       return 0
       ;;
     --param)
-      local names
-      names=$(alta-reparam --list 2>/dev/null | awk '$2 == 2 { print $1 }')
+      # The image tools take a parametrization of 2 coordinates; the others any.
+      local names dims=2
+      case ${1##*/} in alta-moments | alta-slice | alta-read-table) dims=any ;; esac
+      names=$(alta-reparam --list 2>/dev/null | awk -v d=$dims 'd == "any" || $2 == d { print $1 }')
       mapfile -t COMPREPLY < <(compgen -W "$names" -- "${cur^^}")
       return 0
       ;;

@@ -93,6 +93,18 @@ if [[ ${#tools[@]} -eq 0 ]]; then
 fi
 
 compdef_line=$(grep -m1 '^#compdef' "$zsh_completion" 2>/dev/null)
+# Every tool's case in the zsh completion ends with ';;' before the next
+# begins (zsh is not here to parse the file; an unended case swallows the
+# next tool's into its _arguments).
+unended=$(awk '
+  /^[ \t]*alta-[a-z-]+\)[ \t]*$/ { if (open) print open; open = $1 }
+  /;;/ { open = "" }
+  END { if (open) print open }' "$zsh_completion" 2>/dev/null)
+if [[ -n $unended ]]; then
+  fail "zsh completion: a case without ';;': $(echo $unended)"
+else
+  pass
+fi
 man_tools=$(man_section "$man/alta.7" TOOLS 2>/dev/null)
 complete_words=$(sed -n '/^complete /,/[^\\]$/p' "$bash_completion" 2>/dev/null | tr -d '\\')
 

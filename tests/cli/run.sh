@@ -724,6 +724,36 @@ expect_error "--order 5" 64 alta-moments "moments are of order 1 to 4, not 5 (--
   'alta-moments --order 5 "$T/in/gold.bin"'
 expect_error "--alta on data that is not a slice" 65 alta-moments "ALTA's data2moments integrates a slice" \
   'alta-moments --alta "$SMALL"'
+expect_output "a model's moments over MERL's box, by Gauss-Legendre at 32 and 64 points" \
+  "# the Gauss-Legendre rule of 64 x 64 x 64 nodes over [0, 1.5707963267948966] x [0, 1.5707963267948966] x [0, 3.141592653589793] in RUSIN_TH_TD_PD, zero where a direction is not above the horizon; each error its difference from the 32 x 32 x 32 rule's; 262144 nodes" \
+  'alta-moments --model "$LAMBERT" --order 1 | head -n 1'
+printf '%s' '{"model": {"channels": 0, "terms": [{"factors": [{"type": "lambert"}]}]}}' >"$T/junk/no-channels.json"
+expect_error "a model with no channels" 65 alta-moments "a model needs 1 to 4096 channels, not 0" \
+  'alta-moments --model "$T/junk/no-channels.json"'
+expect_error "--model and a stream" 64 alta-moments "--model integrates a model: give no input stream" \
+  'alta-moments --model "$LAMBERT" "$SMALL"'
+expect_error "--alta of a model" 64 alta-moments "--alta, --resolution and --neighbours are for data, not a --model" \
+  'alta-moments --model "$LAMBERT" --alta'
+expect_error "--points without --model" 64 alta-moments "--param, --min, --max and --points describe the integration of a --model" \
+  'alta-moments --points 8 "$SMALL"'
+expect_error "an unknown --param" 64 alta-moments "unknown parametrization 'FOO' (--param; see alta-reparam --list)" \
+  'alta-moments --model "$LAMBERT" --param FOO'
+expect_error "--min without --max" 64 alta-moments "a box needs both its ends (--max)" \
+  'alta-moments --model "$LAMBERT" --min 0,0,0'
+expect_error "a box of the wrong dimension" 64 alta-moments "RUSIN_TH_TD has 2 coordinates, not 3 (--min)" \
+  'alta-moments --model "$LAMBERT" --param RUSIN_TH_TD --min 0,0,0 --max 1,1,1'
+expect_error "a parametrization without a default box" 64 alta-moments "SPHERICAL_TL_PL_TV_PV has no default box: give its ends (--min, --max)" \
+  'alta-moments --model "$LAMBERT" --param SPHERICAL_TL_PL_TV_PV'
+expect_error "a rule too large for memory" 64 alta-moments "a rule of 1200 points per coordinate in 3 coordinates has more than 2^26 nodes (--points)" \
+  'alta-moments --model "$LAMBERT" --points 600'
+expect_error "an analytic model in UNKNOWN_INPUT" 64 alta-moments "a model of analytic terms is a function of directions, which UNKNOWN_INPUT does not give (--param)" \
+  'alta-moments --model "$LAMBERT" --param UNKNOWN_INPUT --min 0 --max 1'
+expect_error "solid angle on a slice" 65 alta-moments "RUSIN_TH_TD has no solid-angle measure: a slice of 2 coordinates leaves part of the pair of directions undetermined" \
+  'alta-moments --model "$LAMBERT" --param RUSIN_TH_TD --measure solid-angle'
+expect_error "solid angle of data on a slice" 65 alta-moments "has no solid-angle measure" \
+  'alta-reparam --to RUSIN_TH_TD "$T/in/gold.bin" | alta-moments --measure solid-angle'
+expect_error "--alta under solid angle" 64 alta-moments "ALTA's data2moments integrates over the coordinates, not solid angle (--measure)" \
+  'alta-moments --alta --measure solid-angle "$SMALL"'
 
 expect_output "lambert's albedo is kd at every incidence" "        0     0.1     0.2     0.3" \
   'alta-albedo --theta 0 --points 8 "$LAMBERT" | sed -n 2p | sed "s/  *[0-9.e-]*e-1[0-9]//g"'

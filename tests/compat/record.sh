@@ -117,7 +117,8 @@ alta-interpolate --method linear gold.stream retro-dense.stream | alta-info
 alta-moments --order 3 gold.stream
 alta-moments --order 2 --json retro.stream'
 run_in "$W" readme/albedo '
-alta-albedo --theta 0:10:80 gold.model'
+alta-albedo --theta 0:10:80 gold.model
+alta-moments --model gold.model --param RUSIN_TH_TD --order 2'
 if [ -d "$ROOT/shared" ]; then
   run_in "$W" readme/moments-alta '
 alta-read-exr --keep-invalid $SHARED/alta/data-example-01.exr | alta-moments --alta --order 3'

@@ -1,8 +1,9 @@
-// alta-moments: the moments and cumulants of a dataset over its
+// alta-moments: the moments and cumulants of a dataset or a model over its
 // coordinates, per channel.
 #include "alta/cli/tool.h"
 #include "alta/error.h"
 #include "alta/io/fd_writer.h"
+#include "alta/model/model_file.h"
 #include "alta/stats/moments.h"
 #include "alta/stream/reader.h"
 
@@ -10,44 +11,82 @@ namespace {
 
 struct Options {
   std::vector<std::string> dims;
-  int order = 4, resolution = 32, neighbours = 8;
+  std::string model, param, min, max, measure = "coordinates";
+  int order = 4, resolution = 32, neighbours = 8, points = 0;
   bool alta = false, json = false;
 };
 
 // --dims by index or by coordinate name.
-std::vector<int> dims_of(const std::vector<std::string>& names, const alta::stream::Header& h) {
+std::vector<int> dims_of(const std::vector<std::string>& names, alta::param::Parametrization p) {
   std::vector<int> dims;
   for (const auto& n : names) {
     if (!n.empty() && n.find_first_not_of("0123456789") == std::string::npos) {
       dims.push_back(std::stoi(n.substr(0, 9)));
       continue;
     }
-    const auto k = alta::param::find_coordinate(h.parametrization, n);
+    const auto k = alta::param::find_coordinate(p, n);
     if (!k)
-      throw alta::UsageError(std::string(alta::param::name(h.parametrization)) +
-                             " has no coordinate " + alta::in_quotes(n) + " (--dims)");
+      throw alta::UsageError(std::string(alta::param::name(p)) + " has no coordinate " +
+                             alta::in_quotes(n) + " (--dims)");
     dims.push_back(*k);
   }
   return dims;
 }
 
+alta::stats::MomentOptions moment_options(const Options& o, alta::param::Parametrization p) {
+  alta::stats::MomentOptions m;
+  m.dims = dims_of(o.dims, p);
+  m.max_order = o.order;
+  m.resolution = o.resolution;
+  m.interpolation.neighbours = o.neighbours;
+  m.alta = o.alta;
+  m.points = o.points;
+  m.measure = o.measure == "solid-angle" ? alta::stats::Measure::kSolidAngle
+                                         : alta::stats::Measure::kCoordinates;
+  return m;
+}
+
+void print(alta::cli::Tool& tool, alta::io::FdWriter& out, const Options& o,
+           const alta::stats::Moments& m) {
+  out.write(o.json ? alta::stats::moments_json(m) : alta::stats::format_moments(m));
+  tool.verbose(m.rule);
+}
+
+void run_model(alta::cli::Tool& tool, const Options& o) {
+  if (tool.input_path() != "-")
+    throw alta::UsageError("--model integrates a model: give no input stream");
+  if (o.alta || tool.app().count("--resolution") || tool.app().count("--neighbours"))
+    throw alta::UsageError("--alta, --resolution and --neighbours are for data, not a --model");
+  std::optional<alta::param::Parametrization> p;
+  if (!o.param.empty() && !(p = alta::param::parse_parametrization(o.param)))
+    throw alta::UsageError("unknown parametrization " + alta::in_quotes(o.param) +
+                           " (--param; see alta-reparam --list)");
+  const auto model = alta::model::read_model(o.model);
+  const auto box = alta::stats::integration_box(
+      model, p,
+      o.min.empty() ? std::vector<double>{} : alta::cli::parse_number_list("--min", o.min),
+      o.max.empty() ? std::vector<double>{} : alta::cli::parse_number_list("--max", o.max));
+  alta::io::FdWriter out(tool.output_fd());
+  print(tool, out, o, alta::stats::moments(model, box, moment_options(o, box.parametrization)));
+  out.flush();
+}
+
 void run(alta::cli::Tool& tool, const Options& o) {
+  if (!o.model.empty()) return run_model(tool, o);
+  if (!o.param.empty() || !o.min.empty() || !o.max.empty() || o.points)
+    throw alta::UsageError(
+        "--param, --min, --max and --points describe the integration of a "
+        "--model");
   alta::stream::SampleCollector c;
   if (alta::stream::copy_datasets(tool.input_stream(), c) == 0)
     throw alta::DataError(tool.input_stream().name() + " holds no dataset");
   alta::io::FdWriter out(tool.output_fd());
   std::size_t k = 0;
   for (const auto& d : c.datasets()) {
-    alta::stats::MomentOptions m;
-    m.dims = dims_of(o.dims, d.header);
-    m.max_order = o.order;
-    m.resolution = o.resolution;
-    m.interpolation.neighbours = o.neighbours;
-    m.alta = o.alta;
-    const auto moments = alta::stats::moments(d.header, d.samples, m);
+    const auto m =
+        alta::stats::moments(d.header, d.samples, moment_options(o, d.header.parametrization));
     if (c.datasets().size() > 1 && !o.json) out.write("# dataset " + std::to_string(++k) + "\n");
-    out.write(o.json ? alta::stats::moments_json(moments) : alta::stats::format_moments(moments));
-    tool.verbose("dataset of " + std::to_string(d.samples.size()) + " samples: " + moments.rule);
+    print(tool, out, o, m);
   }
   out.flush();
 }
@@ -56,7 +95,8 @@ void run(alta::cli::Tool& tool, const Options& o) {
 
 int main(int argc, char** argv) {
   alta::cli::Tool tool("alta-moments",
-                       "Moments and cumulants of a dataset over its coordinates, per channel",
+                       "Moments and cumulants of a dataset or a model over its coordinates, per "
+                       "channel",
                        alta::cli::InputKind::kStream, alta::cli::OutputKind::kText);
   Options o;
   auto& app = tool.app();
@@ -77,10 +117,32 @@ int main(int argc, char** argv) {
   app.add_flag("--alta", o.alta,
                "ALTA's data2moments: 100 x 100 points of a slice's box, the smallest value "
                "subtracted");
+  app.add_option("--measure", o.measure,
+                 "coordinates (dx0 dx1 ...) or solid-angle (dwi dwo) (default coordinates)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember({"coordinates", "solid-angle"}));
+  app.add_option("--model", o.model,
+                 "Integrate this model file over a box instead of reading a stream")
+      ->type_name("FILE");
+  app.add_option("--param", o.param,
+                 "With --model: the parametrization of the box (default: a rational model's "
+                 "own, else RUSIN_TH_TD_PD)")
+      ->type_name("NAME");
+  app.add_option("--min", o.min, "With --model: the box's first corner")->type_name("X,...");
+  app.add_option("--max", o.max, "With --model: the box's last corner")->type_name("X,...");
+  app.add_option("--points", o.points,
+                 "With --model: Gauss-Legendre points per coordinate of the coarser rule, 2 to "
+                 "1024 (default 64, 32 in 3 coordinates, 16 in 4; the finer has twice)")
+      ->type_name("N");
   app.add_flag("--json", o.json, "Print each dataset's figures as one JSON object");
   tool.set_field_names({{"dims", "--dims"},
                         {"max_order", "--order"},
                         {"resolution", "--resolution"},
-                        {"neighbours", "--neighbours"}});
+                        {"neighbours", "--neighbours"},
+                        {"points", "--points"},
+                        {"measure", "--measure"},
+                        {"min", "--min"},
+                        {"max", "--max"},
+                        {"parametrization", "--param"}});
   return tool.run(argc, argv, [&] { run(tool, o); });
 }

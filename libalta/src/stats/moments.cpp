@@ -4,11 +4,15 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <numbers>
 
 #include "alta/error.h"
 #include "alta/filter/rectilinear_grid.h"
 #include "alta/io/image_layout.h"
 #include "alta/io/number_format.h"
+#include "alta/param/solid_angle.h"
+#include "quadrature.h"
+#include "text_table.h"
 
 namespace alta::stats {
 
@@ -28,6 +32,12 @@ void MomentOptions::validate(int dim_in) const {
         throw UsageError("coordinate " + std::to_string(dims[k]) + " is chosen twice (" +
                          field("dims") + ")");
   }
+  if (points != 0 && (points < 2 || points > 1024))
+    throw UsageError("a model's rule takes 2 to 1024 points per coordinate (" + field("points") +
+                     ")");
+  if (alta && measure != Measure::kCoordinates)
+    throw UsageError("ALTA's data2moments integrates over the coordinates, not solid angle (" +
+                     field("measure") + ")");
   interpolation.validate();
 }
 
@@ -170,6 +180,59 @@ class Accumulator {
   std::vector<double> powers_;  // one node's powers, reused from node to node
 };
 
+// Nodes gathered into blocks, so that what each needs beyond its weight
+// (the measure's density, an interpolated or modelled value) is computed a
+// block at a time: add() a node's coordinates, weight and tag (a sample
+// index, or anything the value source wants), and `values` fills a block's
+// values from its coordinates and tags.
+class NodeBlocks {
+ public:
+  using Values =
+      std::function<void(const double* x, const std::int64_t* tags, std::size_t n, double* values)>;
+  NodeBlocks(param::Parametrization p, int dim, int channels, Measure measure, Accumulator& acc,
+             Values values)
+      : p_(p),
+        dim_(static_cast<std::size_t>(dim)),
+        channels_(static_cast<std::size_t>(channels)),
+        solid_angle_(measure == Measure::kSolidAngle),
+        acc_(acc),
+        values_(std::move(values)) {
+    if (solid_angle_) param::solid_angle_density(p_, nullptr, 0, nullptr);  // throws if none
+  }
+  void add(const double* x, double weight, std::int64_t tag) {
+    x_.insert(x_.end(), x, x + dim_);
+    w_.push_back(weight);
+    tags_.push_back(tag);
+    if (w_.size() == kBlock) flush();
+  }
+  void flush() {
+    const std::size_t n = w_.size();
+    if (n == 0) return;
+    y_.resize(n * channels_);
+    values_(x_.data(), tags_.data(), n, y_.data());
+    if (solid_angle_) {
+      density_.resize(n);
+      param::solid_angle_density(p_, x_.data(), n, density_.data());
+      for (std::size_t i = 0; i < n; ++i) w_[i] *= density_[i];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      acc_.add(x_.data() + i * dim_, w_[i], y_.data() + i * channels_);
+    x_.clear();
+    w_.clear();
+    tags_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 16384;
+  param::Parametrization p_;
+  std::size_t dim_, channels_;
+  bool solid_angle_;
+  Accumulator& acc_;
+  Values values_;
+  std::vector<double> x_, w_, y_, density_;
+  std::vector<std::int64_t> tags_;
+};
+
 // Visits every node of a grid of axes (row-major, the last coordinate
 // fastest) with its coordinates and index.
 template <typename F>
@@ -193,22 +256,33 @@ void for_each_node(const std::vector<std::vector<double>>& axes, F&& f) {
   }
 }
 
+// The figures' layout: the chosen coordinates (all when none), their
+// names, and the multi-indices of the moments.
+Moments chosen_moments(param::Parametrization p, int dim, const MomentOptions& o) {
+  Moments out;
+  out.dims = o.dims;
+  if (out.dims.empty())
+    for (int c = 0; c < dim; ++c) out.dims.push_back(c);
+  const auto coords = param::coordinates(p);
+  for (int d : out.dims)
+    out.dim_names.push_back(static_cast<std::size_t>(d) < coords.size()
+                                ? std::string(coords[static_cast<std::size_t>(d)].name)
+                                : "x" + std::to_string(d));
+  out.indices = multi_indices(static_cast<int>(out.dims.size()), o.max_order);
+  return out;
+}
+
+std::string measure_words(Measure m) {
+  return m == Measure::kSolidAngle ? ", the measure dwi dwo (the coordinates' density of it)" : "";
+}
+
 }  // namespace
 
 Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
                 const MomentOptions& o) {
   o.validate(h.dim_in);
   if (samples.size() == 0) throw DataError("the dataset holds no samples: no moments");
-  Moments out;
-  out.dims = o.dims;
-  if (out.dims.empty())
-    for (int c = 0; c < h.dim_in; ++c) out.dims.push_back(c);
-  const auto coords = param::coordinates(h.parametrization);
-  for (int d : out.dims)
-    out.dim_names.push_back(static_cast<std::size_t>(d) < coords.size()
-                                ? std::string(coords[static_cast<std::size_t>(d)].name)
-                                : "x" + std::to_string(d));
-  out.indices = multi_indices(static_cast<int>(out.dims.size()), o.max_order);
+  Moments out = chosen_moments(h.parametrization, h.dim_in, o);
   const std::size_t d = static_cast<std::size_t>(h.dim_in);
   const auto channels = static_cast<std::size_t>(h.dim_out);
   Accumulator acc(out.dims, out.indices, h.dim_out);
@@ -261,15 +335,21 @@ Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
   if (grid) {
     std::vector<std::vector<double>> weights;
     for (const auto& a : grid->axes) weights.push_back(cell_widths(a));
-    const std::vector<double> zero(channels, 0.0);
+    NodeBlocks blocks(h.parametrization, h.dim_in, h.dim_out, o.measure, acc,
+                      [&](const double*, const std::int64_t* tags, std::size_t n, double* y) {
+                        for (std::size_t i = 0; i < n; ++i)
+                          std::copy_n(values.data() + static_cast<std::size_t>(tags[i]) * channels,
+                                      channels, y + i * channels);
+                      });
     for_each_node(grid->axes,
                   [&](const double* x, const std::vector<std::size_t>& k, std::size_t node) {
                     const std::int64_t s = grid->node_sample[node];
                     if (s < 0) return;  // a missing node counts as zero
                     double w = 1;
                     for (std::size_t c = 0; c < d; ++c) w *= weights[c][k[c]];
-                    acc.add(x, w, values.data() + static_cast<std::size_t>(s) * channels);
+                    blocks.add(x, w, s);
                   });
+    blocks.flush();
     out.nodes = grid->nodes();
     std::string shape;
     for (const auto& a : grid->axes)
@@ -304,26 +384,17 @@ Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
   const filter::Interpolant f(h, samples, io_options);
   std::vector<std::vector<double>> weights;
   for (const auto& a : axes) weights.push_back(cell_widths(a));
-  // In blocks, so that a grid of millions of nodes costs one block of them.
-  constexpr std::size_t kBlock = 65536;
-  std::vector<double> xs, ws, ys;
   std::vector<char> kept;
-  const auto flush = [&] {
-    const std::size_t n = ws.size();
-    ys.resize(n * channels);
-    f.evaluate(h.parametrization, h.dim_in, xs.data(), n, ys.data(), kept);
-    for (std::size_t i = 0; i < n; ++i) acc.add(xs.data() + i * d, ws[i], ys.data() + i * channels);
-    xs.clear();
-    ws.clear();
-  };
+  NodeBlocks blocks(h.parametrization, h.dim_in, h.dim_out, o.measure, acc,
+                    [&](const double* x, const std::int64_t*, std::size_t n, double* y) {
+                      f.evaluate(h.parametrization, h.dim_in, x, n, y, kept);
+                    });
   for_each_node(axes, [&](const double* x, const std::vector<std::size_t>& k, std::size_t) {
     double w = 1;
     for (std::size_t c = 0; c < d; ++c) w *= weights[c][k[c]];
-    xs.insert(xs.end(), x, x + d);
-    ws.push_back(w);
-    if (ws.size() == kBlock) flush();
+    blocks.add(x, w, 0);
   });
-  if (!ws.empty()) flush();
+  blocks.flush();
   out.nodes = nodes;
   out.rule = "each node of a regular grid of " + std::to_string(o.resolution) +
              " points per coordinate spanning the samples times its cell's measure, its value "
@@ -331,7 +402,140 @@ Moments moments(const stream::Header& h, const stream::SampleBlock& samples,
              std::to_string(std::min<std::size_t>(
                  static_cast<std::size_t>(o.interpolation.neighbours), samples.size())) +
              " nearest samples";
+  out.rule += measure_words(o.measure);
   acc.finish(out);
+  return out;
+}
+
+IntegrationBox integration_box(const model::Model& model,
+                               std::optional<param::Parametrization> parametrization,
+                               const std::vector<double>& min, const std::vector<double>& max) {
+  const auto* rational = model.rational();
+  IntegrationBox box;
+  box.parametrization = parametrization ? *parametrization
+                        : rational      ? rational->parametrization
+                                        : param::Parametrization::kRusinThTdPd;
+  const auto p = box.parametrization;
+  const bool own = rational && rational->parametrization == p;
+  if (!rational && !param::is_directional(p))
+    throw UsageError("a model of analytic terms is a function of directions, which " +
+                     std::string(param::name(p)) + " does not give (" + field("parametrization") +
+                     ")");
+  const int d = p == param::Parametrization::kUnknownInput
+                    ? (own ? rational->function.dim_in() : static_cast<int>(min.size()))
+                    : param::dimension(p);
+  if (min.empty() != max.empty())
+    throw UsageError("a box needs both its ends (" + (min.empty() ? field("min") : field("max")) +
+                     ")");
+  if (!min.empty()) {
+    for (const auto* ends : {&min, &max})
+      if (static_cast<int>(ends->size()) != d)
+        throw UsageError(std::string(param::name(p)) + " has " + std::to_string(d) +
+                         " coordinates, not " + std::to_string(ends->size()) + " (" +
+                         (ends == &min ? field("min") : field("max")) + ")");
+    for (int k = 0; k < d; ++k)
+      if (!(min[static_cast<std::size_t>(k)] < max[static_cast<std::size_t>(k)]) ||
+          !std::isfinite(max[static_cast<std::size_t>(k)] - min[static_cast<std::size_t>(k)]))
+        throw UsageError("coordinate " + std::to_string(k) + " of the box runs from " +
+                         io::format_double(min[static_cast<std::size_t>(k)]) + " to " +
+                         io::format_double(max[static_cast<std::size_t>(k)]) +
+                         ": the end must lie above the start (" + field("max") + ")");
+    box.min = min;
+    box.max = max;
+  } else if (own) {
+    box.min = rational->function.input_min();
+    box.max = rational->function.input_max();
+  } else if (io::has_image_layout(p)) {
+    const auto layout = io::default_image_layout(p, 1, 1);
+    box.min = {layout.min[0], layout.min[1]};
+    box.max = {layout.max[0], layout.max[1]};
+  } else if (p == param::Parametrization::kRusinThTdPd) {
+    box.min = {0, 0, 0};
+    box.max = {std::numbers::pi / 2, std::numbers::pi / 2, std::numbers::pi};
+  } else {
+    throw UsageError(std::string(param::name(p)) + " has no default box: give its ends (" +
+                     field("min") + ", " + field("max") + ")");
+  }
+  return box;
+}
+
+Moments moments(const model::Model& model, const IntegrationBox& box, const MomentOptions& o) {
+  const auto p = box.parametrization;
+  const int dim = static_cast<int>(box.min.size());
+  const auto d = static_cast<std::size_t>(dim);
+  o.validate(dim);
+  if (box.max.size() != d || dim == 0)
+    throw Error(ExitCode::kInternal, "an integration box of mismatched ends");
+  model.check_reachable_from(p, dim);
+  const int n = o.points ? o.points : dim <= 2 ? 64 : dim == 3 ? 32 : 16;
+  double fine_nodes = std::pow(2.0 * n, dim);
+  if (fine_nodes > static_cast<double>(1 << 26))
+    throw UsageError("a rule of " + std::to_string(2 * n) + " points per coordinate in " +
+                     std::to_string(dim) + " coordinates has more than 2^26 nodes (" +
+                     field("points") + ")");
+  const auto channels = static_cast<std::size_t>(model.channels());
+  const bool directional = param::is_directional(p);
+  std::vector<double> directions;
+
+  // The figures under the product rule of m points per coordinate.
+  const auto rule = [&](int m) {
+    Moments out = chosen_moments(p, dim, o);
+    std::vector<std::vector<double>> axes(d), weights(d);
+    for (std::size_t c = 0; c < d; ++c) {
+      detail::gauss_legendre(m, axes[c], weights[c]);
+      const double width = box.max[c] - box.min[c];
+      for (auto& x : axes[c]) x = box.min[c] + width * x;
+      for (auto& w : weights[c]) w *= width;
+    }
+    Accumulator acc(out.dims, out.indices, model.channels());
+    NodeBlocks blocks(p, dim, model.channels(), o.measure, acc,
+                      [&](const double* x, const std::int64_t*, std::size_t count, double* y) {
+                        model.evaluate(p, dim, x, count, y);
+                        if (!directional) return;
+                        // Nothing is reflected where a direction is not above the horizon.
+                        directions.resize(count * param::kCartesianDim);
+                        param::to_cartesian(p, x, count, directions.data());
+                        for (std::size_t i = 0; i < count; ++i) {
+                          const double* v = directions.data() + i * param::kCartesianDim;
+                          if (!(v[2] > 0 && v[5] > 0)) std::fill_n(y + i * channels, channels, 0.0);
+                        }
+                      });
+    for_each_node(axes, [&](const double* x, const std::vector<std::size_t>& k, std::size_t) {
+      double w = 1;
+      for (std::size_t c = 0; c < d; ++c) w *= weights[c][k[c]];
+      blocks.add(x, w, 0);
+    });
+    blocks.flush();
+    out.nodes = static_cast<std::size_t>(std::pow(static_cast<double>(m), dim));
+    acc.finish(out);
+    return out;
+  };
+  const Moments coarse = rule(n);
+  Moments out = rule(2 * n);
+  const auto difference = [](const std::vector<double>& a, const std::vector<double>& b) {
+    std::vector<double> e(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) e[i] = std::abs(a[i] - b[i]);
+    return e;
+  };
+  out.mu0_error = difference(out.mu0, coarse.mu0);
+  for (std::size_t k = 0; k < out.indices.size(); ++k) {
+    out.mu_error.push_back(difference(out.mu[k], coarse.mu[k]));
+    out.kappa_error.push_back(difference(out.kappa[k], coarse.kappa[k]));
+  }
+  std::string box_words;
+  for (std::size_t c = 0; c < d; ++c)
+    box_words += (c ? " x " : "") + std::string("[") + io::format_double(box.min[c]) + ", " +
+                 io::format_double(box.max[c]) + "]";
+  std::string shape, coarse_shape;
+  for (std::size_t c = 0; c < d; ++c) {
+    shape += (c ? " x " : "") + std::to_string(2 * n);
+    coarse_shape += (c ? " x " : "") + std::to_string(n);
+  }
+  out.rule = "the Gauss-Legendre rule of " + shape + " nodes over " + box_words + " in " +
+             std::string(param::name(p)) +
+             (directional ? ", zero where a direction is not above the horizon" : "") +
+             measure_words(o.measure) + "; each error its difference from the " + coarse_shape +
+             " rule's";
   return out;
 }
 
@@ -346,34 +550,34 @@ std::string moment_name(const Moments& m, std::size_t k) {
 }
 
 std::string format_moments(const Moments& m) {
+  const bool errors = !m.mu0_error.empty();
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> head = {""};
-  for (std::size_t c = 0; c < m.mu0.size(); ++c) head.push_back("channel " + std::to_string(c));
+  for (std::size_t c = 0; c < m.mu0.size(); ++c) {
+    head.push_back("channel " + std::to_string(c));
+    if (errors) head.push_back("error " + std::to_string(c));
+  }
   rows.push_back(head);
-  const auto row = [&](const std::string& name, const std::vector<double>& v) {
+  const auto row = [&](const std::string& name, const std::vector<double>& v,
+                       const std::vector<double>* e) {
     std::vector<std::string> r = {name};
-    for (double x : v) r.push_back(io::format_double(x));
+    for (std::size_t c = 0; c < v.size(); ++c) {
+      r.push_back(io::format_double(v[c]));
+      if (e) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2g", (*e)[c]);
+        r.push_back(buf);
+      }
+    }
     rows.push_back(r);
   };
-  row("mu0", m.mu0);
-  for (std::size_t k = 0; k < m.indices.size(); ++k) row("mu[" + moment_name(m, k) + "]", m.mu[k]);
+  row("mu0", m.mu0, errors ? &m.mu0_error : nullptr);
   for (std::size_t k = 0; k < m.indices.size(); ++k)
-    row("kappa[" + moment_name(m, k) + "]", m.kappa[k]);
-  std::vector<std::size_t> width(head.size(), 0);
-  for (const auto& r : rows)
-    for (std::size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
-  std::string out = "# " + m.rule + "; " + std::to_string(m.nodes) + " nodes\n";
-  for (const auto& r : rows) {
-    std::string line;
-    for (std::size_t c = 0; c < r.size(); ++c) {
-      std::string cell = r[c];
-      const std::size_t pad = width[c] - cell.size();
-      line += c == 0 ? cell + std::string(pad, ' ') : "  " + std::string(pad, ' ') + cell;
-    }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out += line + "\n";
-  }
-  return out;
+    row("mu[" + moment_name(m, k) + "]", m.mu[k], errors ? &m.mu_error[k] : nullptr);
+  for (std::size_t k = 0; k < m.indices.size(); ++k)
+    row("kappa[" + moment_name(m, k) + "]", m.kappa[k], errors ? &m.kappa_error[k] : nullptr);
+  return "# " + m.rule + "; " + std::to_string(m.nodes) + " nodes\n" +
+         detail::aligned_table(rows, true);
 }
 
 std::string moments_json(const Moments& m) {
@@ -390,14 +594,20 @@ std::string moments_json(const Moments& m) {
   std::string s =
       "{\"rule\": " + quoted(m.rule) + ", \"nodes\": " + std::to_string(m.nodes) + ", \"dims\": [";
   for (std::size_t k = 0; k < m.dims.size(); ++k) s += (k ? ", " : "") + quoted(m.dim_names[k]);
-  s += "], \"mu0\": " + list(m.mu0) + ", \"moments\": [";
+  s += "], \"mu0\": " + list(m.mu0);
+  if (!m.mu0_error.empty()) s += ", \"mu0_error\": " + list(m.mu0_error);
+  s += ", \"moments\": [";
   for (std::size_t k = 0; k < m.indices.size(); ++k) {
     std::string e = "[";
     for (std::size_t c = 0; c < m.indices[k].size(); ++c)
       e += (c ? ", " : "") + std::to_string(m.indices[k][c]);
     s += std::string(k ? ", " : "") + "{\"name\": " + quoted(moment_name(m, k)) +
          ", \"exponents\": " + e + "], \"mu\": " + list(m.mu[k]) +
-         ", \"kappa\": " + list(m.kappa[k]) + "}";
+         ", \"kappa\": " + list(m.kappa[k]) +
+         (m.mu_error.empty() ? std::string()
+                             : ", \"mu_error\": " + list(m.mu_error[k]) +
+                                   ", \"kappa_error\": " + list(m.kappa_error[k])) +
+         "}";
   }
   return s + "]}\n";
 }

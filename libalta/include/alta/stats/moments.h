@@ -26,17 +26,36 @@
 // parametrization's images (io::default_image_layout; [0, 1]^2 for
 // STARK_2D), each the value of the nearest sample, less the smallest value
 // of the data, times the box's volume / 100^d.
+//
+// A model is integrated over a box of a parametrization's coordinates by
+// the Gauss-Legendre product rule at `points` and at 2 `points` nodes per
+// coordinate: the figures are the finer rule's, their errors the
+// difference of the two. Where the coordinates are directional the model
+// counts as zero wherever a direction is not above the horizon, as data has
+// no samples there (a measured dataset and its fit integrate alike).
+//
+// The measure is the coordinates' own by default; Measure::kSolidAngle
+// integrates over dwi dwo instead, each node's weight times the
+// parametrization's density of it (param/solid_angle.h), for data and
+// models alike.
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "alta/filter/interpolate.h"
+#include "alta/model/model.h"
 #include "alta/stream/header.h"
 #include "alta/stream/samples.h"
 
 namespace alta::stats {
+
+enum class Measure {
+  kCoordinates,  // dx0 dx1 ...
+  kSolidAngle,   // dwi dwo
+};
 
 struct MomentOptions {
   std::vector<int> dims;  // coordinates of the moments; all when empty
@@ -44,8 +63,13 @@ struct MomentOptions {
   int resolution = 32;    // grid points per coordinate for scattered data
   filter::InterpolationOptions interpolation;
   bool alta = false;  // ALTA's data2moments (see above)
+  Measure measure = Measure::kCoordinates;
+  // Gauss-Legendre nodes per coordinate of a model's coarser rule (the
+  // finer has twice); 0: 64 in up to 2 coordinates, 32 in 3, 16 in 4.
+  int points = 0;
 
-  // Throws UsageError naming the field (dims, max_order, resolution).
+  // Throws UsageError naming the field (dims, max_order, resolution,
+  // points, measure).
   void validate(int dim_in) const;
 };
 
@@ -58,13 +82,41 @@ struct Moments {
   std::vector<std::vector<double>> kappa;  // [moment][channel]
   std::size_t nodes = 0;                   // quadrature points
   std::string rule;                        // how it was integrated, in words
+  // A model's: the estimated error of each figure (as mu0, mu and kappa);
+  // empty for data, whose sum is exact for the grid it is.
+  std::vector<double> mu0_error;
+  std::vector<std::vector<double>> mu_error, kappa_error;
 };
+
+// The box a model is integrated over.
+struct IntegrationBox {
+  param::Parametrization parametrization = param::Parametrization::kRusinThTdPd;
+  std::vector<double> min, max;
+};
+
+// The box to integrate `model` over: in `parametrization` (when not given:
+// a rational model's own, RUSIN_TH_TD_PD otherwise), between min and max
+// (when not given: a rational model's box in its own parametrization, a
+// 2-D parametrization's image box (io::default_image_layout), MERL's
+// theta_h, theta_d in [0, pi/2] and phi_d in [0, pi] in RUSIN_TH_TD_PD).
+// Throws UsageError naming the field (parametrization, min, max) for
+// lengths that are not the parametrization's dimension, min >= max, or a
+// parametrization without a default box and none given.
+IntegrationBox integration_box(const model::Model& model,
+                               std::optional<param::Parametrization> parametrization,
+                               const std::vector<double>& min, const std::vector<double>& max);
 
 // The moments of one dataset. Throws DataError for an empty dataset, or a
 // channel whose mu0 is 0 (nothing to normalize by), and UsageError for
 // options its coordinates do not have.
 Moments moments(const stream::Header& header, const stream::SampleBlock& samples,
                 const MomentOptions& options);
+
+// The moments of a model over a box, with their estimated errors. Throws
+// DataError when the model cannot be evaluated in the box's
+// parametrization, or a channel's mu0 is 0; UsageError for options the box
+// does not have, or a rule of more than 2^26 nodes.
+Moments moments(const model::Model& model, const IntegrationBox& box, const MomentOptions& options);
 
 // "x0^2 x1", the name of a moment's multi-index.
 std::string moment_name(const Moments& m, std::size_t k);
