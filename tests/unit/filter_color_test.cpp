@@ -73,7 +73,7 @@ TEST(ColorFilter, SpectralValuesBecomeTheirColour) {
     EXPECT_EQ(d.header.units, param::Units::kPerSteradian);
     ASSERT_NE(d.header.find_metadata("ILLUMINANT"), nullptr);
     EXPECT_EQ(*d.header.find_metadata("ILLUMINANT"), "D65");
-    EXPECT_EQ(d.samples.inputs(), (std::vector<double>{0.1, 0.2, 0.3}));
+    EXPECT_EQ(d.samples.inputs(), (alta::stream::SampleArray{0.1, 0.2, 0.3}));
     const auto& got = d.samples.values();
     if (to == OutputKind::kLuminance) {
       ASSERT_EQ(got.size(), 1u);
@@ -113,7 +113,7 @@ TEST(ColorFilter, RgbAndXyzGoBothWaysAndTheSameKindPasses) {
   EXPECT_NEAR(y.samples.values().at(0), 0.2126 * 0.2 + 0.7152 * 0.5 + 0.0722 * 0.9, 1e-4);
   const auto same = convert({OutputKind::kRgb}, header(OutputKind::kRgb, 3), b);
   EXPECT_EQ(same.header, header(OutputKind::kRgb, 3));
-  EXPECT_EQ(same.samples.values(), (std::vector<double>{0.2, 0.5, 0.9}));
+  EXPECT_EQ(same.samples.values(), (alta::stream::SampleArray{0.2, 0.5, 0.9}));
 }
 
 TEST(ColorFilter, BoundsAreTheBoxOfTheImageOfTheBox) {
@@ -164,7 +164,7 @@ TEST(ColorFilter, WhatHasNoColourIsRefused) {
   const double x[3] = {0, 0, 0}, v[1] = {2};
   b.push_back(x, v);
   const auto d = convert({OutputKind::kLuminance}, header(OutputKind::kLuminance, 1), b);
-  EXPECT_EQ(d.samples.values(), (std::vector<double>{2}));
+  EXPECT_EQ(d.samples.values(), (alta::stream::SampleArray{2}));
 }
 
 // A model fitted per wavelength is evaluated to spectral values at its

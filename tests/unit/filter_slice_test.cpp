@@ -104,10 +104,10 @@ TEST(Slice, KeepsTheSamplesWithinTheToleranceAzimuthsModuloATurn) {
   EXPECT_EQ(slice.kept(), 3u);
   EXPECT_EQ(slice.dropped(), 2u);
   const auto& d = out.datasets().at(0);
-  EXPECT_EQ(d.samples.inputs(), (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.7, 0.8}));
-  EXPECT_EQ(d.samples.values(), (std::vector<double>{1, 2, 4}));
-  EXPECT_EQ(d.samples.lower(), (std::vector<double>{0, 1, 3}));
-  EXPECT_EQ(d.samples.upper(), (std::vector<double>{2, 3, 5}));
+  EXPECT_EQ(d.samples.inputs(), (alta::stream::SampleArray{0.1, 0.2, 0.3, 0.4, 0.7, 0.8}));
+  EXPECT_EQ(d.samples.values(), (alta::stream::SampleArray{1, 2, 4}));
+  EXPECT_EQ(d.samples.lower(), (alta::stream::SampleArray{0, 1, 3}));
+  EXPECT_EQ(d.samples.upper(), (alta::stream::SampleArray{2, 3, 5}));
   ASSERT_FALSE(d.header.metadata.empty());
   EXPECT_EQ(d.header.metadata.back().key, "SLICE");
   EXPECT_EQ(d.header.metadata.back().value, "RUSIN_TH_TD_PD phi_d=90deg");

@@ -82,8 +82,8 @@ TEST(AltaText, ReadsLinesLongerThanTheReadBuffer) {
   auto d = read_text("#DIM 1 1\n#LONG " + value + "\n" + padding + "1 2\n3" + padding + "4\n");
   ASSERT_EQ(d.header.metadata.size(), 1u);
   EXPECT_EQ(d.header.metadata[0].value, value);
-  EXPECT_EQ(d.samples.inputs(), (std::vector<double>{1, 3}));
-  EXPECT_EQ(d.samples.values(), (std::vector<double>{2, 4}));
+  EXPECT_EQ(d.samples.inputs(), (alta::stream::SampleArray{1, 3}));
+  EXPECT_EQ(d.samples.values(), (alta::stream::SampleArray{2, 4}));
 }
 
 // Samples of many values arrive in blocks of at most 8 MiB, reserved as
@@ -115,12 +115,12 @@ TEST(AltaText, WideSamplesArriveInBlocksOfAtMost8MiB) {
 TEST(AltaText, ReadsIntervalsForEveryChannel) {
   auto d2 = read_text("#DIM 1 2\n#VS 2\n0.5 1 2 0.9 1.1 1.5 2.5\n");
   EXPECT_EQ(d2.header.confidence, Confidence::kAsymmetric);
-  EXPECT_EQ(d2.samples.lower(), (std::vector<double>{0.9, 1.5}));
-  EXPECT_EQ(d2.samples.upper(), (std::vector<double>{1.1, 2.5}));
+  EXPECT_EQ(d2.samples.lower(), (alta::stream::SampleArray{0.9, 1.5}));
+  EXPECT_EQ(d2.samples.upper(), (alta::stream::SampleArray{1.1, 2.5}));
   auto d1 = read_text("#DIM 1 2\n#VS 1\n0.5 1 2 0.25 0.5\n");
   EXPECT_EQ(d1.header.confidence, Confidence::kSymmetric);
-  EXPECT_EQ(d1.samples.lower(), (std::vector<double>{0.75, 1.5}));
-  EXPECT_EQ(d1.samples.upper(), (std::vector<double>{1.25, 2.5}));
+  EXPECT_EQ(d1.samples.lower(), (alta::stream::SampleArray{0.75, 1.5}));
+  EXPECT_EQ(d1.samples.upper(), (alta::stream::SampleArray{1.25, 2.5}));
 }
 
 TEST(AltaText, KeepsNoParamOutAndUnknownInput) {

@@ -73,10 +73,10 @@ TEST(Astm, ReadsCornellsSpectralLayout) {
   EXPECT_EQ(h.wavelengths, (std::vector<double>{400, 412.5, 700}));
   EXPECT_FALSE(h.sample_count.has_value());
   ASSERT_EQ(d.samples.size(), 2u);
-  EXPECT_EQ(d.samples.inputs(), (std::vector<double>{0.872665, 0.0, 0.573513, 0.0, 0.698132, 0.0,
-                                                     0.427512, -0.261799}));
+  EXPECT_EQ(d.samples.inputs(), (alta::stream::SampleArray{0.872665, 0.0, 0.573513, 0.0, 0.698132,
+                                                           0.0, 0.427512, -0.261799}));
   EXPECT_EQ(d.samples.values(),
-            (std::vector<double>{0.014369, 0.018226, 0.000008, 0.011407, 1e-3, 24.972427}));
+            (alta::stream::SampleArray{0.014369, 0.018226, 0.000008, 0.011407, 1e-3, 24.972427}));
   // SAMPLE and ORIGIN first, then every header line before VARS as written
   // but NUM_POINTS, which is checked (a count kept would go stale in a clip).
   ASSERT_EQ(h.metadata.size(), 6u);
@@ -109,9 +109,9 @@ TEST(Astm, ReadsRgbColumnsByNameInAnyOrder) {
   EXPECT_EQ(d.header.output_kind, param::OutputKind::kRgb);
   EXPECT_EQ(d.header.dim_out, 3);
   EXPECT_TRUE(d.header.wavelengths.empty());
-  EXPECT_EQ(d.samples.values(), (std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}));
+  EXPECT_EQ(d.samples.values(), (alta::stream::SampleArray{1, 2, 3, 4, 5, 6, 7, 8, 9}));
   EXPECT_EQ(d.samples.inputs(),
-            (std::vector<double>{0.125, 0.25, 0.5, -2.5, 0.1, -1, 0.75, -3, 0, 0, 0, 1}));
+            (alta::stream::SampleArray{0.125, 0.25, 0.5, -2.5, 0.1, -1, 0.75, -3, 0, 0, 0, 1}));
   // No SAMPLE_NAME: the file's name without its extension.
   EXPECT_EQ(d.header.metadata.at(0).value, "\"file\"");
 }
@@ -119,15 +119,15 @@ TEST(Astm, ReadsRgbColumnsByNameInAnyOrder) {
 TEST(Astm, ReadsXyz) {
   const auto d = read("VARS theta_i phi_i theta_s phi_s X Y Z\n0 0 0.5 3.14 0.25 0.5 0.75\n");
   EXPECT_EQ(d.header.output_kind, param::OutputKind::kXyz);
-  EXPECT_EQ(d.samples.values(), (std::vector<double>{0.25, 0.5, 0.75}));
-  EXPECT_EQ(d.samples.inputs(), (std::vector<double>{0, 0, 0.5, 3.14}));
+  EXPECT_EQ(d.samples.values(), (alta::stream::SampleArray{0.25, 0.5, 0.75}));
+  EXPECT_EQ(d.samples.inputs(), (alta::stream::SampleArray{0, 0, 0.5, 3.14}));
 }
 
 TEST(Astm, ReadsOneBrdfColumnAsLuminance) {
   const auto d = read("NUM_POINTS 1\nVARS theta_i,phi_i,theta_s,phi_s,BRDF\n0.1,0.2,0.3,0.4,0.5\n");
   EXPECT_EQ(d.header.output_kind, param::OutputKind::kLuminance);
   EXPECT_EQ(d.header.units, param::Units::kPerSteradian);
-  EXPECT_EQ(d.samples.values(), (std::vector<double>{0.5}));
+  EXPECT_EQ(d.samples.values(), (alta::stream::SampleArray{0.5}));
 }
 
 // Without phi_i, the light is in the plane phi = 0 and phi_s the view's
@@ -138,7 +138,7 @@ TEST(Astm, ReadsThreeAnglesWithTheLightAtAzimuthZero) {
       read("VARS theta_i,theta_s,phi_s,R,G,B\n0.5,0.25,-3,1,2,3\n0.5,0.5,3,4,5,6\n", {}, &s);
   EXPECT_TRUE(s.three_angles);
   EXPECT_EQ(d.header.parametrization, param::Parametrization::kSphericalTlPlTvPv);
-  EXPECT_EQ(d.samples.inputs(), (std::vector<double>{0.5, 0, 0.25, -3, 0.5, 0, 0.5, 3}));
+  EXPECT_EQ(d.samples.inputs(), (alta::stream::SampleArray{0.5, 0, 0.25, -3, 0.5, 0, 0.5, 3}));
 }
 
 TEST(Astm, ReadsSpectralNamesWithBlanksAndAnyCase) {
@@ -152,7 +152,8 @@ TEST(Astm, ConvertsDegreesWhenTold) {
   AstmReadSummary s;
   const auto d = read("VARS theta_i,phi_i,theta_s,phi_s,BRDF\n45,-90,30,180,1\n", degrees, &s);
   const double deg = std::numbers::pi / 180;
-  EXPECT_EQ(d.samples.inputs(), (std::vector<double>{45 * deg, -90 * deg, 30 * deg, 180 * deg}));
+  EXPECT_EQ(d.samples.inputs(),
+            (alta::stream::SampleArray{45 * deg, -90 * deg, 30 * deg, 180 * deg}));
   EXPECT_EQ(s.angle_unit, AngleUnit::kDegrees);
 }
 

@@ -448,7 +448,7 @@ TEST(Exr, DropsBoundsWhenAsked) {
   EXPECT_TRUE(w.summary().bounds_dropped);
   const auto back = read_image(out.read());
   EXPECT_FALSE(back.header.has_bounds());
-  EXPECT_EQ(back.samples.values(), (std::vector<double>{0, 1}));
+  EXPECT_EQ(back.samples.values(), (alta::stream::SampleArray{0, 1}));
 }
 
 // --- images of other programs ----------------------------------------------
@@ -497,7 +497,7 @@ TEST(Exr, ForeignChannels) {
   SampleCollector c;
   read_exr(f.path(), c, keeping_all());
   EXPECT_EQ(c.datasets().at(0).header.output_kind, param::OutputKind::kLuminance);
-  EXPECT_EQ(c.datasets().at(0).samples.values(), (std::vector<double>{2, 3, 0, 1}));
+  EXPECT_EQ(c.datasets().at(0).samples.values(), (alta::stream::SampleArray{2, 3, 0, 1}));
 
   // Fichet et al.'s spectral layout, with an RGB preview beside it.
   test::exr::write_flat(f.path(), 1, 1,
@@ -508,7 +508,7 @@ TEST(Exr, ForeignChannels) {
   const auto& d = s.datasets().at(0);
   EXPECT_EQ(d.header.output_kind, param::OutputKind::kSpectral);
   EXPECT_EQ(d.header.wavelengths, (std::vector<double>{400, 550}));
-  EXPECT_EQ(d.samples.values(), (std::vector<double>{3, 4}));
+  EXPECT_EQ(d.samples.values(), (alta::stream::SampleArray{3, 4}));
 
   test::exr::write_flat(f.path(), 1, 1, {{"Z"}, {"depth"}}, [](int, int, int) { return 1.0f; });
   const std::string e = error_of([&] {

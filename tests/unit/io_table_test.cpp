@@ -68,10 +68,10 @@ TEST(Table, ReadsNamedColumnsOfACsvWithAHeaderRow) {
   EXPECT_EQ(h.dim_in, 4);
   EXPECT_EQ(h.dim_out, 1);
   EXPECT_EQ(h.output_kind, param::OutputKind::kUnspecified);
-  const std::vector<double> in = {10 * kDeg, 0,         30 * kDeg,   180 * kDeg,
-                                  20 * kDeg, 90 * kDeg, 45.5 * kDeg, 0};
+  const alta::stream::SampleArray in = {10 * kDeg, 0,         30 * kDeg,   180 * kDeg,
+                                        20 * kDeg, 90 * kDeg, 45.5 * kDeg, 0};
   EXPECT_EQ(d[0].samples.inputs(), in);
-  EXPECT_EQ(d[0].samples.values(), (std::vector<double>{0.5, 0.125}));
+  EXPECT_EQ(d[0].samples.values(), (alta::stream::SampleArray{0.5, 0.125}));
   EXPECT_TRUE(s.header_row);
   EXPECT_EQ(s.delimiter, ',');
   EXPECT_EQ(s.rows, 2u);
@@ -101,8 +101,8 @@ TEST(Table, NamesColumnsFromTheLastCommentLineAndSplitsOnBlanks) {
   EXPECT_TRUE(s.names_from_comment);
   EXPECT_FALSE(s.header_row);
   EXPECT_EQ(s.delimiter, ' ');
-  EXPECT_EQ(d[0].samples.inputs(), (std::vector<double>{0.1, 0, 0.2, 0, 0.3, 0, 0.4, 0}));
-  EXPECT_EQ(d[0].samples.values(), (std::vector<double>{3, 5}));
+  EXPECT_EQ(d[0].samples.inputs(), (alta::stream::SampleArray{0.1, 0, 0.2, 0, 0.3, 0, 0.4, 0}));
+  EXPECT_EQ(d[0].samples.values(), (alta::stream::SampleArray{3, 5}));
 }
 
 // A lab's in-plane measurement: theta_o = -30 at phi_o = 0 is the view
@@ -139,9 +139,9 @@ TEST(Table, SplitsOrSelectsByWavelength) {
   EXPECT_EQ(s.wavelengths, (std::vector<double>{633, 532}));
   EXPECT_EQ(d[0].header.output_kind, param::OutputKind::kSpectral);
   EXPECT_EQ(d[0].header.wavelengths, (std::vector<double>{633}));
-  EXPECT_EQ(d[0].samples.values(), (std::vector<double>{0.5, 0.75}));
+  EXPECT_EQ(d[0].samples.values(), (alta::stream::SampleArray{0.5, 0.75}));
   EXPECT_EQ(d[1].header.wavelengths, (std::vector<double>{532}));
-  EXPECT_EQ(d[1].samples.values(), (std::vector<double>{0.25}));
+  EXPECT_EQ(d[1].samples.values(), (alta::stream::SampleArray{0.25}));
   o.select = {{"lambda", "0.6330"}};
   const auto one = read(table, o, &s);
   ASSERT_EQ(one.size(), 1u);
@@ -152,7 +152,7 @@ TEST(Table, SplitsOrSelectsByWavelength) {
   p.select = {{"3", "s"}};
   const auto pol = read("0,10,s,1\n0,10,p,2\n0,20,s,3\n", p);
   ASSERT_EQ(pol.size(), 1u);
-  EXPECT_EQ(pol[0].samples.values(), (std::vector<double>{1, 3}));
+  EXPECT_EQ(pol[0].samples.values(), (alta::stream::SampleArray{1, 3}));
 }
 
 TEST(Table, ReadsAnyParametrizationsCoordinatesAndSeveralChannels) {
@@ -165,8 +165,8 @@ TEST(Table, ReadsAnyParametrizationsCoordinatesAndSeveralChannels) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].header.parametrization, param::Parametrization::kRusinThTdPd);
   EXPECT_EQ(d[0].header.output_kind, param::OutputKind::kRgb);
-  EXPECT_EQ(d[0].samples.inputs(), (std::vector<double>{0.1, 0.2, 1.5}));
-  EXPECT_EQ(d[0].samples.values(), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(d[0].samples.inputs(), (alta::stream::SampleArray{0.1, 0.2, 1.5}));
+  EXPECT_EQ(d[0].samples.values(), (alta::stream::SampleArray{1, 2, 3}));
   // Spectral values named by their wavelengths.
   TableReadOptions w = spherical("theta_i=1,theta_o=2,value=3-4");
   w.kind = param::OutputKind::kSpectral;

@@ -137,7 +137,7 @@ Interpolant::Interpolant(const stream::Header& h, const stream::SampleBlock& sou
   m.dim = m.distance == h.parametrization && !param::is_directional(m.distance)
               ? h.dim_in
               : param::dimension(m.distance);
-  m.values = source.values();
+  m.values.assign(source.values().begin(), source.values().end());
   m.lo.assign(static_cast<std::size_t>(m.dim), std::numeric_limits<double>::infinity());
   m.hi.assign(static_cast<std::size_t>(m.dim), -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < source.size(); ++i)

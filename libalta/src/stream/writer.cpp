@@ -137,7 +137,7 @@ void StreamWriter::append(const SampleView& s) {
       continue;
     }
     const std::size_t take = std::min(s.count - done, kChunkSamples - p.size());
-    auto copy = [&](std::span<const double> from, std::vector<double>& to, std::size_t dim) {
+    auto copy = [&](std::span<const double> from, SampleArray& to, std::size_t dim) {
       if (from.empty()) return;
       to.insert(to.end(), from.begin() + done * dim, from.begin() + (done + take) * dim);
     };

@@ -7,10 +7,45 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
 namespace alta::stream {
+
+namespace detail {
+// Arrays of at least this many bytes take memory the kernel may back with
+// huge pages (2 MB each instead of 4 KB). A whole MERL file is 70 MB of
+// samples: touched a page at a time, its page faults alone cost a tool
+// more (0.3 s on a virtual machine) than all it does with the samples.
+inline constexpr std::size_t kLargeArrayBytes = std::size_t{4} << 20;
+void* allocate_large_array(std::size_t bytes);  // throws std::bad_alloc
+void free_large_array(void* p);
+}  // namespace detail
+
+// The allocator of sample arrays: the standard one for small arrays, huge
+// pages where the kernel grants them for large ones.
+template <class T>
+struct SampleAllocator {
+  using value_type = T;
+  SampleAllocator() = default;
+  template <class U>
+  SampleAllocator(const SampleAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    if (n * sizeof(T) < detail::kLargeArrayBytes) return std::allocator<T>().allocate(n);
+    return static_cast<T*>(detail::allocate_large_array(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < detail::kLargeArrayBytes)
+      std::allocator<T>().deallocate(p, n);
+    else
+      detail::free_large_array(p);
+  }
+  friend bool operator==(const SampleAllocator&, const SampleAllocator&) { return true; }
+};
+
+// One field of a block of samples.
+using SampleArray = std::vector<double, SampleAllocator<double>>;
 
 // Samples per chunk of a stream; also the block size readers of other
 // formats use, so that memory stays bounded.
@@ -84,14 +119,14 @@ class SampleBlock {
   int dim_out() const { return dim_out_; }
   bool has_bounds() const { return bounds_; }
 
-  std::vector<double>& inputs() { return inputs_; }
-  std::vector<double>& values() { return values_; }
-  std::vector<double>& lower() { return lower_; }
-  std::vector<double>& upper() { return upper_; }
-  const std::vector<double>& inputs() const { return inputs_; }
-  const std::vector<double>& values() const { return values_; }
-  const std::vector<double>& lower() const { return lower_; }
-  const std::vector<double>& upper() const { return upper_; }
+  SampleArray& inputs() { return inputs_; }
+  SampleArray& values() { return values_; }
+  SampleArray& lower() { return lower_; }
+  SampleArray& upper() { return upper_; }
+  const SampleArray& inputs() const { return inputs_; }
+  const SampleArray& values() const { return values_; }
+  const SampleArray& lower() const { return lower_; }
+  const SampleArray& upper() const { return upper_; }
 
   SampleView view() const { return {size(), dim_in_, dim_out_, inputs_, values_, lower_, upper_}; }
 
@@ -99,7 +134,7 @@ class SampleBlock {
   int dim_in_ = 0;
   int dim_out_ = 0;
   bool bounds_ = false;
-  std::vector<double> inputs_, values_, lower_, upper_;
+  SampleArray inputs_, values_, lower_, upper_;
 };
 
 }  // namespace alta::stream
