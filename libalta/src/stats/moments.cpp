@@ -120,6 +120,8 @@ std::vector<double> cell_widths(const std::vector<double>& a) {
 // times every monomial of the chosen coordinates up to the order.
 class Accumulator {
  public:
+  // indices by total order, as multi_indices() gives them: each one's
+  // parent (the same less one in its last coordinate) comes before it.
   Accumulator(const std::vector<int>& dims, const std::vector<std::vector<int>>& indices,
               int channels)
       : dims_(dims),
@@ -127,23 +129,32 @@ class Accumulator {
         channels_(static_cast<std::size_t>(channels)),
         mu0_(channels_, 0.0),
         sums_(indices.size() * channels_, 0.0),
-        powers_(dims.size() * 5, 1.0) {}
+        monomials_(indices.size() + 1, 0.0) {
+    std::map<std::vector<int>, std::size_t> where;
+    where[std::vector<int>(dims.size(), 0)] = 0;  // the constant, monomials_[0]
+    for (std::size_t m = 0; m < indices.size(); ++m) {
+      std::vector<int> parent = indices[m];
+      std::size_t k = parent.size();
+      while (k > 0 && parent[k - 1] == 0) --k;
+      --parent[k - 1];
+      steps_.push_back({where.at(parent), static_cast<std::size_t>(dims[k - 1])});
+      where[indices[m]] = m + 1;
+    }
+  }
 
   // One node: its coordinates, its weight, its values.
   void add(const double* x, double weight, const double* values) {
-    // x^0 .. x^4 of each chosen coordinate; the zeroth powers stay 1.
-    auto& powers = powers_;
-    for (std::size_t k = 0; k < dims_.size(); ++k)
-      for (int e = 1; e <= 4; ++e)
-        powers[k * 5 + static_cast<std::size_t>(e)] =
-            powers[k * 5 + static_cast<std::size_t>(e) - 1] * x[dims_[k]];
+    // weight x^a for every multi-index a, each its parent's times one
+    // coordinate: one multiplication per moment.
+    double* monomial = monomials_.data();
+    monomial[0] = weight;
+    for (std::size_t m = 0; m < steps_.size(); ++m)
+      monomial[m + 1] = monomial[steps_[m].parent] * x[steps_[m].coordinate];
     for (std::size_t c = 0; c < channels_; ++c) mu0_[c] += weight * values[c];
-    for (std::size_t m = 0; m < indices_.size(); ++m) {
-      double monomial = weight;
-      for (std::size_t k = 0; k < dims_.size(); ++k)
-        monomial *= powers[k * 5 + static_cast<std::size_t>(indices_[m][k])];
-      for (std::size_t c = 0; c < channels_; ++c) sums_[m * channels_ + c] += monomial * values[c];
-    }
+    double* sums = sums_.data();
+    for (std::size_t m = 0; m < steps_.size(); ++m)
+      for (std::size_t c = 0; c < channels_; ++c)
+        sums[m * channels_ + c] += monomial[m + 1] * values[c];
   }
 
   void finish(Moments& out) const {
@@ -177,7 +188,12 @@ class Accumulator {
   std::vector<std::vector<int>> indices_;
   std::size_t channels_;
   std::vector<double> mu0_, sums_;
-  std::vector<double> powers_;  // one node's powers, reused from node to node
+  struct Step {
+    std::size_t parent;      // in monomials_
+    std::size_t coordinate;  // of the node
+  };
+  std::vector<Step> steps_;
+  std::vector<double> monomials_;  // one node's, reused from node to node
 };
 
 // Nodes gathered into blocks, so that what each needs beyond its weight
