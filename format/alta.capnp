@@ -161,4 +161,13 @@ struct FitSummary {
   linf @10 :Float64 = nan;       # max |e|
   intervalsChecked @11 :UInt64;  # sample-channel intervals the fitter checked
   intervalsViolated @12 :UInt64; # of those, values outside their interval
+  # The fitted free parameters' uncertainty from the Jacobian J at the
+  # optimum: covariance s^2 (J^T J)^-1, s^2 = finalCost / (residuals -
+  # parameters). Per free parameter: its name ("beckmann.alpha",
+  # "lambert.kd[0]"), its standard error (nan: at a bound, or not
+  # determined); correlations row-major, parameters x parameters. Empty:
+  # not estimated.
+  parameterNames @13 :List(Text);
+  standardErrors @14 :List(Float64);
+  correlations @15 :List(Float64);
 }

@@ -12,6 +12,7 @@
 #include "fit/eigen_fitter.h"
 #include "fit/ipopt_fitter.h"
 #include "fit/nlopt_fitter.h"
+#include "fit/uncertainty.h"
 #include "util/text.h"
 
 namespace alta::fit {
@@ -193,6 +194,7 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
                     ") where it ends: the data cannot be fitted by " + model.expression() +
                     " in double precision (values of 1e154 and more overflow their squares, and a "
                     "model undefined at its start gives NaN); alta-info shows the data's range");
+  estimate_uncertainty(model, data, options, best);
   model.fit_summary() = best;
   return best;
 }

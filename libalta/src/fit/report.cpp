@@ -34,6 +34,25 @@ std::vector<std::string> report(const model::Model& model) {
   const auto names = model.free_names();
   for (std::size_t i = 0; i < names.size(); ++i)
     lines.push_back("  " + names[i] + " = " + io::format_double(x[i]));
+  // The uncertainty, when the fit estimated it for these very parameters.
+  const std::size_t n = s.parameter_names.size();
+  if (n == 0 || s.parameter_names != names) return lines;
+  char buf[64];
+  lines.push_back(
+      "standard errors (from the Jacobian at the optimum and the residuals' variance):");
+  for (std::size_t i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof buf, "%.3g", s.standard_errors[i]);
+    lines.push_back("  " + names[i] + " +- " +
+                    (std::isnan(s.standard_errors[i])
+                         ? std::string("not estimated (at a bound, or not determined by the data)")
+                         : std::string(buf)));
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (const double r = s.correlations[i * n + j]; std::abs(r) >= 0.9) {
+        std::snprintf(buf, sizeof buf, "%.4f", r);
+        lines.push_back("correlation of " + names[i] + " and " + names[j] + ": " + buf);
+      }
   return lines;
 }
 

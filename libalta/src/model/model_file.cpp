@@ -97,6 +97,12 @@ void to_wire(const Model& m, alta::wire::Model::Builder out) {
   fs.setLinf(s.linf);
   fs.setIntervalsChecked(s.intervals_checked);
   fs.setIntervalsViolated(s.intervals_violated);
+  auto names = fs.initParameterNames(static_cast<unsigned>(s.parameter_names.size()));
+  for (unsigned i = 0; i < names.size(); ++i) names.set(i, wire_io::as_text(s.parameter_names[i]));
+  auto errors = fs.initStandardErrors(static_cast<unsigned>(s.standard_errors.size()));
+  for (unsigned i = 0; i < errors.size(); ++i) errors.set(i, s.standard_errors[i]);
+  auto correlations = fs.initCorrelations(static_cast<unsigned>(s.correlations.size()));
+  for (unsigned i = 0; i < correlations.size(); ++i) correlations.set(i, s.correlations[i]);
   auto hist = out.initHistory(static_cast<unsigned>(m.origin().history.size()));
   for (unsigned i = 0; i < hist.size(); ++i) hist.set(i, wire_io::as_text(m.origin().history[i]));
   auto md = out.initMetadata(static_cast<unsigned>(m.origin().metadata.size()));
@@ -297,6 +303,15 @@ Model with_origin(Model m, alta::wire::Model::Reader in, const std::string& wher
   s.linf = fs.getLinf();
   s.intervals_checked = fs.getIntervalsChecked();
   s.intervals_violated = fs.getIntervalsViolated();
+  for (auto n : fs.getParameterNames()) s.parameter_names.push_back(wire_io::text(n));
+  for (double e : fs.getStandardErrors()) s.standard_errors.push_back(e);
+  for (double r : fs.getCorrelations()) s.correlations.push_back(r);
+  const std::size_t np = s.parameter_names.size();
+  if (s.standard_errors.size() != np || s.correlations.size() != np * np)
+    throw DataError(where + ": its fit summary has " + std::to_string(np) + " parameter names, " +
+                    std::to_string(s.standard_errors.size()) + " standard errors and " +
+                    std::to_string(s.correlations.size()) + " correlations (want " +
+                    std::to_string(np) + " and " + std::to_string(np * np) + ")");
   return m;
 }
 

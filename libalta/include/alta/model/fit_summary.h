@@ -34,6 +34,16 @@ struct FitSummary {
   // function's value misses.
   std::uint64_t intervals_checked = 0;
   std::uint64_t intervals_violated = 0;
+  // The fitted free parameters' uncertainty, from the Jacobian J of the
+  // residuals at the optimum: the covariance s^2 (J^T J)^-1, s^2 the sum of
+  // squared residuals over (residuals - parameters). Per free parameter
+  // (named as Model::free_names() names them): its standard error, NaN for
+  // one at a bound (left out of the covariance) or not determined by the
+  // data; and the correlations, row-major, parameters x parameters (NaN
+  // likewise). Empty: not estimated (rational fitters).
+  std::vector<std::string> parameter_names;
+  std::vector<double> standard_errors;
+  std::vector<double> correlations;
   // What the fitter found wrong with its result, for the user (alta-fit
   // prints them as warnings); not stored in the model file.
   std::vector<std::string> warnings;
