@@ -1,5 +1,5 @@
 #!/bin/bash
-# The fitting benchmark: a full-size MERL file of Lambert + Beckmann with
+# The fitting benchmark: two full-size MERL files of Lambert + Beckmann with
 # known parameters (none equal to the fit's starting values), fitted by
 # `alta-read-merl F | alta-fit --model 'lambert + beckmann'`. Reports the
 # median wall time and the peak RSS over ALTA_BENCH_RUNS runs (default 5),
@@ -11,23 +11,36 @@ bin=$build/bin
 runs=${ALTA_BENCH_RUNS:-5}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-kd=0.12,0.23,0.34 ks=0.65,0.45,0.25 alpha=0.15
-"$build/bench/alta-bench-make-merl" --kd $kd --ks $ks --alpha $alpha "$work/f.binary" > "$work/info"
-
-times=() peak=0
-for ((r = 0; r < runs; r++)); do
-  /usr/bin/time -f '%e %M' -o "$work/time" \
-    bash -c "'$bin/alta-read-merl' '$work/f.binary' | '$bin/alta-fit' --model 'lambert + beckmann' -v > '$work/m' 2> '$work/log'"
-  read -r t m < "$work/time"
-  times+=("$t")
-  ((m > peak)) && peak=$m
+# Two files: the benchmark's own, and one with a darker diffuse term (the
+# kind of file whose fit once measured 1.78 s against 1.08 s in the solver);
+# their runs are interleaved, so that the machine's drift from minute to
+# minute falls on both alike.
+sets=("0.12,0.23,0.34 0.65,0.45,0.25 0.15" "0.05,0.03,0.01 0.6,0.5,0.3 0.15")
+for k in 0 1; do
+  read -r kd ks alpha <<<"${sets[$k]}"
+  "$build/bench/alta-bench-make-merl" --kd "$kd" --ks "$ks" --alpha "$alpha" "$work/f$k.binary" > "$work/info$k"
 done
-median=$(printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}')
-# Pipeline peak: time(1) reports the largest process.
-echo "fit: median $median s over $runs runs, peak RSS $((peak / 1024)) MiB (target <= 1.8 s, <= 200 MB)"
-grep 'fitter' "$work/log"
 
-python3 - "$work/log" "$kd" "$ks" "$alpha" <<'PY'
+declare -a times0 times1
+peak=0
+for ((r = 0; r < runs; r++)); do
+  for k in 0 1; do
+    /usr/bin/time -f '%e %M' -o "$work/time" \
+      bash -c "'$bin/alta-read-merl' '$work/f$k.binary' | '$bin/alta-fit' --model 'lambert + beckmann' -v > '$work/m$k' 2> '$work/log$k'"
+    read -r t m < "$work/time"
+    eval "times$k+=(\"\$t\")"
+    ((m > peak)) && peak=$m
+  done
+done
+median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'; }
+status=0
+for k in 0 1; do
+  read -r kd ks alpha <<<"${sets[$k]}"
+  eval "t=(\"\${times$k[@]}\")"
+  # Pipeline peak: time(1) reports the largest process.
+  echo "fit of kd $kd, ks $ks, alpha $alpha: median $(median "${t[@]}") s over $runs runs (target <= 1.8 s)"
+  grep 'fitter' "$work/log$k"
+  python3 - "$work/log$k" "$kd" "$ks" "$alpha" <<'PY' || status=1
 import re, sys
 log, kd, ks, alpha = sys.argv[1:]
 want = {f"lambert.kd[{i}]": float(v) for i, v in enumerate(kd.split(","))}
@@ -42,3 +55,6 @@ for k, v in want.items():
 print("recovery:", "pass" if worst <= 1e-4 else "FAIL", f"(worst {worst:.2e}, target 1e-4)")
 sys.exit(0 if worst <= 1e-4 else 1)
 PY
+done
+echo "peak RSS $((peak / 1024)) MiB (target <= 200 MB)"
+exit $status
