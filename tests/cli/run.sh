@@ -986,7 +986,7 @@ export P
 expect_ok "a slice's picture" 'alta-write-png "$T/in/slice.bin" > "$P"'
 expect_saying "a pixel without a sample is drawn, and counted by -v" \
   'grep -v "^0.75 0.25" "$T/in/grid.alta" | alta-read-text | alta-write-png -v > "$P"' \
-  "alta-write-png: wrote a 334 x 280 picture of 2 x 2 pixels (ALTA's layout of STARK_2D), each 128 x 128: the viridis colour map of the value from 1 to 4; 1 pixels without a sample, 0 values below the range and 0 above it clamped"
+  "alta-write-png: wrote a 334 x 280 picture of 2 x 2 pixels (ALTA's layout of STARK_2D), each 128 x 128: the viridis colour map of the value from 1 to 4; 1 pixel without a sample, 0 values below the range and 0 above it clamped"
 expect_error "PNG writer given 3-D data" 65 alta-write-png "has 3 (ISOTROPIC_TV_TL_DPHI)" \
   'alta-write-png "$SMALL" > "$P"'
 expect_error "PNG writer given 1-D data" 65 alta-write-png "this one has 1" \

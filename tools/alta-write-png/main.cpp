@@ -72,8 +72,10 @@ void run(alta::cli::Tool& tool, const Options& o) {
                (s.mode == "preview" ? "a preview of " : "the " + s.mode + " colour map of ") +
                s.channel + " from " + format_double(s.scale.lo) + " to " +
                format_double(s.scale.hi) + (s.scale.log ? " (log)" : "") + "; " +
-               std::to_string(s.empty) + " pixels without a sample, " + std::to_string(s.below) +
-               " values below the range and " + std::to_string(s.above) + " above it clamped");
+               std::to_string(s.empty) + (s.empty == 1 ? " pixel" : " pixels") +
+               " without a sample, " + std::to_string(s.below) +
+               (s.below == 1 ? " value" : " values") + " below the range and " +
+               std::to_string(s.above) + " above it clamped");
   if (s.moved)
     tool.warn(std::to_string(s.moved) +
               " samples were within a millionth of a pixel of their column's or row's "
