@@ -66,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (s.num_points && *s.num_points != s.rows) fail("an ASTM file read with rows not NUM_POINTS");
   if (s.columns.size() != static_cast<std::size_t>(s.values + (s.three_angles ? 3 : 4)))
     fail("an ASTM file's columns are not its angles and values");
-  const std::vector<double>& in = d.samples.inputs();
+  const auto& in = d.samples.inputs();
   for (std::size_t i = 0; i < in.size(); ++i) {
     if (s.three_angles && i % 4 == 1 && in[i] != 0) fail("three angles with phi_i other than 0");
     if (!options.angle_unit && std::abs(in[i]) > 2 * std::numbers::pi + 1e-3)

@@ -81,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                     static_cast<std::uint64_t>(s.grid_width) *
                                                     static_cast<std::uint64_t>(s.grid_height))
     fail("an RGL file's samples and dropped points are not its grids");
-  const std::vector<double>& in = d.samples.inputs();
+  const auto& in = d.samples.inputs();
   for (std::size_t i = 0; i + 3 < in.size(); i += 4)
     if (!(in[i + 2] >= 0 && in[i + 2] < std::numbers::pi / 2)) fail("a view below the horizon");
   try {

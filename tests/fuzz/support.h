@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ inline volatile double kept;
 inline void keep(double x) { kept = x; }
 
 // Bit for bit, so that a NaN is the same as itself.
-inline bool same_doubles(const std::vector<double>& a, const std::vector<double>& b) {
+inline bool same_doubles(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() &&
          (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
