@@ -14,6 +14,27 @@
 namespace alta::fit {
 namespace {
 
+// One channel of lambert + beckmann with these parameters.
+model::Model lambert_beckmann(double kd, double ks, double alpha) {
+  auto m = model::Model::parse("lambert + beckmann", 1);
+  m.parameter("kd").values = {kd};
+  m.parameter("ks").values = {ks};
+  m.parameter("alpha").values = {alpha};
+  m.relayout();
+  return m;
+}
+
+// clean's samples, each value plus a draw of noise.
+FitData with_noise(const FitData& clean, std::mt19937& rng,
+                   std::normal_distribution<double>& noise) {
+  stream::SampleBlock b(6, 1, false);
+  for (std::size_t s = 0; s < clean.count(); ++s) {
+    const double y = clean.value(s)[0] + noise(rng);
+    b.push_back(clean.direction(s), &y);
+  }
+  return FitData::from_samples(clean.header(), b);
+}
+
 // Lambert + Beckmann (kd 0.2, ks 0.5, alpha 0.25) at 400 fixed direction
 // pairs, plus Gaussian noise of deviation 0.02, drawn 600 times and fitted
 // each time from the same start. Least squares theory: the parameters'
@@ -24,13 +45,7 @@ namespace {
 // 10% (standard errors 14% too large, from s^2 30% too large, fail it), and
 // the reported residual variance must be the noise's.
 TEST(FitUncertainty, StandardErrorsMatchTheSpreadOverNoisyDraws) {
-  auto truth = model::Model::parse("lambert + beckmann", 1);
-  truth.parameter("kd").values = {0.2};
-  truth.parameter("ks").values = {0.5};
-  truth.parameter("alpha").values = {0.25};
-  truth.relayout();
-  const auto clean = test::synthetic(truth, 400, 3);
-  stream::SampleBlock b(6, 1, false);
+  const auto clean = test::synthetic(lambert_beckmann(0.2, 0.5, 0.25), 400, 3);
   std::mt19937 rng(17);
   std::normal_distribution<double> noise(0, 0.02);
   constexpr int kDraws = 600;
@@ -38,12 +53,7 @@ TEST(FitUncertainty, StandardErrorsMatchTheSpreadOverNoisyDraws) {
   FitOptions o;
   o.threads = 1;
   for (int draw = 0; draw < kDraws; ++draw) {
-    b.clear();
-    for (std::size_t s = 0; s < clean.count(); ++s) {
-      const double y = clean.value(s)[0] + noise(rng);
-      b.push_back(clean.direction(s), &y);
-    }
-    const auto data = FitData::from_samples(clean.header(), b);
+    const auto data = with_noise(clean, rng, noise);
     auto m = model::Model::parse("lambert + beckmann", 1);
     const auto summary = fit(m, data, o);
     ASSERT_EQ(summary.parameter_names,
@@ -73,22 +83,12 @@ TEST(FitUncertainty, StandardErrorsMatchTheSpreadOverNoisyDraws) {
 // diffuse part is negative (-0.02), so that the fit holds kd at its lower
 // bound 0; a little noise keeps the residuals' variance above 0.
 TEST(FitUncertainty, AParameterAtItsBoundHasNone) {
-  auto truth = model::Model::parse("lambert + beckmann", 1);
-  truth.parameter("kd").values = {-0.02};
-  truth.parameter("ks").values = {0.5};
-  truth.parameter("alpha").values = {0.25};
-  truth.relayout();
-  const auto clean = test::synthetic(truth, 300, 5);
-  stream::SampleBlock b(6, 1, false);
+  const auto clean = test::synthetic(lambert_beckmann(-0.02, 0.5, 0.25), 300, 5);
   std::mt19937 rng(23);
   std::normal_distribution<double> noise(0, 0.01);
-  for (std::size_t k = 0; k < clean.count(); ++k) {
-    const double y = clean.value(k)[0] + noise(rng);
-    b.push_back(clean.direction(k), &y);
-  }
   auto m = model::Model::parse("lambert + beckmann", 1);
   FitOptions o;
-  const auto s = fit(m, FitData::from_samples(clean.header(), b), o);
+  const auto s = fit(m, with_noise(clean, rng, noise), o);
   EXPECT_EQ(m.parameter("kd").values[0], 0);
   ASSERT_EQ(s.standard_errors.size(), 3u);
   EXPECT_TRUE(std::isnan(s.standard_errors[0])) << s.standard_errors[0];
