@@ -70,7 +70,7 @@ _alta() {
       opts+=" --np --nq --numerator-degree --denominator-degree --basis --raw-coordinates"
       opts+=" --allow-poles"
       opts+=" --dt --dt-relative --solver --min-denominator --min-terms --max-terms"
-      opts+=" --no-progress"
+      opts+=" --no-progress --no-global"
       ;;
     alta-eval) opts="$common --grid --resolution --min --max --cells" ;;
     alta-compare) opts="$common --json --tolerance --metric" ;;

@@ -1359,6 +1359,12 @@ expect_error "a rational option to an analytic fit" 64 alta-fit "--np applies to
   'alta-fit -m lambert --np 3 "$SMALL" > /dev/null'
 expect_error "an analytic option to a rational fit" 64 alta-fit "--model applies to the analytic fitters" \
   'alta-fit --fitter rational-ls -m lambert "$SMALL" > /dev/null' "rational-ls"
+expect_error "--no-global to a rational fit" 64 alta-fit "--no-global applies to the analytic fitters" \
+  'alta-fit --fitter rational-ls --no-global "$SMALL" > /dev/null' "rational-ls"
+expect_output "the global stage says what it did" "1" \
+  'alta-fit -m "lambert + beckmann" -v "$SMALL" 2>&1 > /dev/null | grep -c "^alta-fit: fitter ceres.*; global stage: 48 points of beckmann.alpha scanned, [0-9] local fits on [0-9]* samples, the best from "'
+expect_output "--no-global starts from the model's values only" "0" \
+  'alta-fit -m "lambert + beckmann" --no-global -v "$SMALL" 2>&1 > /dev/null | grep -c "global stage" || true'
 expect_error "--np 0 (rational-ls)" 64 alta-fit "--np must be at least 1" \
   'alta-fit --fitter rational-ls --np 0 "$SMALL" > /dev/null'
 expect_error "analytic fit of UNKNOWN_INPUT data" 65 alta-fit "UNKNOWN_INPUT" \
@@ -1371,7 +1377,7 @@ expect_error "--init of a rational model" 64 alta-fit "the --init model is a rat
 # The model of a fit that did not converge is written all the same: the
 # snippet prints how many of its frames name the model's expression.
 expect_negative "a fit that does not converge, --require-convergence" alta-fit \
-  'alta-fit -m "lambert + beckmann" --max-iterations 1 --require-convergence -o "$T/junk/nc.model" "$SMALL" &&
+  'alta-fit -m "lambert + beckmann" --no-global --max-iterations 1 --require-convergence -o "$T/junk/nc.model" "$SMALL" &&
    exit 9; rc=$?; alta-dump "$T/junk/nc.model" | grep -c "\"expression\":\"lambert + beckmann\""; exit $rc' \
   "1" "the fit did not converge" "Maximum number of iterations"
 expect_ok "a fit that converges, --require-convergence" \

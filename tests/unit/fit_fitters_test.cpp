@@ -205,22 +205,17 @@ TEST(FitFitters, NloptGlobalAlgorithmWithinFiniteBounds) {
 // Levenberg-Marquardt break the symmetry by rounding in their
 // rank-deficient linear algebra and find the truth from one start.)
 TEST(FitFitters, MultistartFindsABetterMinimum) {
-  auto truth = model::Model::parse("beckmann + beckmann", 1);
-  truth.parameter("beckmann.ks").values = {0.5};
-  truth.parameter("beckmann.alpha").values = {0.1};
-  truth.parameter("beckmann_2.ks").values = {0.3};
-  truth.parameter("beckmann_2.alpha").values = {0.5};
-  truth.relayout();
-  const auto data = synthetic(truth, 2000, 5);
+  const auto data = test::synthetic(test::two_beckmann_lobes(), 2000, 5);
   for (const char* fitter : {"ceres", "nlopt", "eigen", "ipopt"}) {
     const bool symmetric = fitter == std::string("nlopt") || fitter == std::string("ipopt");
     auto single = model::Model::parse("beckmann + beckmann", 1);
-    const auto one = fit(single, data, with_fitter(fitter));
+    auto o = with_fitter(fitter);
+    o.global = false;  // the global stage finds the truth from one start (fit_global_test)
+    const auto one = fit(single, data, o);
     if (symmetric) {
       EXPECT_GT(one.final_cost, 1.0) << fitter << ": " << one.termination;
     }
     auto many = model::Model::parse("beckmann + beckmann", 1);
-    auto o = with_fitter(fitter);
     o.multistart = 6;
     const auto best = fit(many, data, o);
     EXPECT_LE(best.final_cost, one.final_cost) << fitter;

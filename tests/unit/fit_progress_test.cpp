@@ -27,11 +27,12 @@ FitData mismatched_data() {
 }
 
 std::vector<FitProgress> fit_recording(const std::string& fitter, int multistart,
-                                       model::FitSummary* summary) {
+                                       model::FitSummary* summary, bool global = false) {
   static const FitData data = mismatched_data();
   FitOptions o;
   o.fitter = fitter;
   o.multistart = multistart;
+  o.global = global;
   std::vector<FitProgress> reports;
   o.progress = [&](const FitProgress& p) { reports.push_back(p); };
   auto m = model::Model::parse("lambert + beckmann", 3);
@@ -92,6 +93,36 @@ TEST_P(FitProgressOf, SaysWhichStartOfMultistartReports) {
     }
   }
   EXPECT_EQ(start, 3);
+  EXPECT_EQ(iterations, s.iterations);
+  EXPECT_EQ(lowest, s.final_cost);
+}
+
+// The global stage's local fits report as the others, each ending with its
+// summary, marked exploring; with every sample in the subsample, the best of
+// them is the fit.
+TEST_P(FitProgressOf, ReportsTheGlobalStagesLocalFits) {
+  model::FitSummary s;
+  const auto reports = fit_recording(GetParam(), 1, &s, true);
+  int fits = 0, iterations = 0, last = -1;
+  double lowest = HUGE_VAL;
+  for (const auto& p : reports) {
+    EXPECT_TRUE(p.exploring);
+    EXPECT_EQ(p.start, 0);
+    if (p.done) {
+      ++fits;
+      iterations += p.iteration;
+      lowest = std::min(lowest, p.cost);
+      last = -1;
+    } else {
+      EXPECT_GT(p.iteration, last);
+      last = p.iteration;
+    }
+  }
+  EXPECT_NE(s.termination.find("global stage: 48 points of beckmann.alpha scanned, " +
+                               std::to_string(fits) + " local fits"),
+            std::string::npos)
+      << s.termination;
+  EXPECT_GE(fits, 2);
   EXPECT_EQ(iterations, s.iterations);
   EXPECT_EQ(lowest, s.final_cost);
 }

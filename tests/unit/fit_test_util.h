@@ -36,4 +36,17 @@ inline fit::FitData synthetic(const model::Model& truth, std::size_t n, unsigned
   return fit::FitData::from_samples(h, b);
 }
 
+// Two Beckmann lobes, ks 0.5 at alpha 0.1 and ks 0.3 at alpha 0.5, in one
+// channel: a model whose default start (both lobes alike) is a saddle that
+// gradient methods keep symmetric.
+inline model::Model two_beckmann_lobes() {
+  auto truth = model::Model::parse("beckmann + beckmann", 1);
+  truth.parameter("beckmann.ks").values = {0.5};
+  truth.parameter("beckmann.alpha").values = {0.1};
+  truth.parameter("beckmann_2.ks").values = {0.3};
+  truth.parameter("beckmann_2.alpha").values = {0.5};
+  truth.relayout();
+  return truth;
+}
+
 }  // namespace alta::test

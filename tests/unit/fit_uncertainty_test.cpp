@@ -52,6 +52,7 @@ TEST(FitUncertainty, StandardErrorsMatchTheSpreadOverNoisyDraws) {
   std::vector<std::vector<double>> fitted(3), reported(3);
   FitOptions o;
   o.threads = 1;
+  o.global = false;  // every draw fitted from the same start
   for (int draw = 0; draw < kDraws; ++draw) {
     const auto data = with_noise(clean, rng, noise);
     auto m = model::Model::parse("lambert + beckmann", 1);

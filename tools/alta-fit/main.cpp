@@ -38,8 +38,11 @@ void add_options(CLI::App& app, Options& o, alta::FieldNames& names) {
   add("--algorithm", "algorithm", r.algorithm, "NAME",
       "The fitter's algorithm, for fitters with several (nlopt: LD_LBFGS, ...)");
   add("--multistart", "multistart", r.multistart, "N",
-      "Fit from N starting points (the model's, then random ones within the bounds) and keep the "
-      "best");
+      "Fit from N starting points (the global stage's, then random ones within the search "
+      "ranges, scales solved for) and keep the best");
+  flag("--no-global", "no_global", r.no_global,
+       "Skip the global stage (a scan of roughness, exponents, ... with the scales solved for, "
+       "then local fits from its best points): start from the model's values only, e.g. --init's");
   add("--init", "init", r.init, "FILE", "Start from the parameters of this model file");
   add("--metric", "metric", r.metric, "NAME", "Metric: l2, relative, log, cosine");
   add("--max-theta", "max_theta", r.max_theta, "DEG",

@@ -56,11 +56,16 @@ namespace alta::model {
 // Stand-ins for component.h: the components' descriptions compile, and are
 // never used.
 enum class ComponentKind { kLobe, kFactor };
+struct ScanRange {
+  double lower, upper;
+  bool log;
+};
 struct ParameterInfo {
   const char* name;
   double initial, lower, upper;
   bool per_channel;
   const char* description;
+  ScanRange scan = {0, 0, false};
 };
 struct ComponentInfo {
   struct NoParameters {};

@@ -92,9 +92,15 @@ class ProgressCallback final : public ceres::IterationCallback {
  public:
   explicit ProgressCallback(const std::function<void(const FitProgress&)>& report)
       : report_(report) {}
+  // The iterations of earlier solves of the same fit: a later solve's
+  // iterations continue their count, and its iteration 0 (the point where
+  // the last one ended) is not reported again.
+  int earlier = 0;
+  bool again = false;
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (again && summary.iteration == 0) return ceres::SOLVER_CONTINUE;
     FitProgress p;
-    p.iteration = summary.iteration;
+    p.iteration = earlier + summary.iteration;
     p.cost = 2 * summary.cost;
     report_(p);
     return ceres::SOLVER_CONTINUE;
@@ -115,15 +121,6 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   const auto& lower = problem.lower();
   const auto& upper = problem.upper();
 
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem cp(problem_options);
-  cp.AddResidualBlock(new WholeCost(problem, options.threads), nullptr, x.data());
-  for (int i = 0; i < p; ++i) {
-    if (std::isfinite(lower[i])) cp.SetParameterLowerBound(x.data(), i, lower[i]);
-    if (std::isfinite(upper[i])) cp.SetParameterUpperBound(x.data(), i, upper[i]);
-  }
-
   ceres::Solver::Options so;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   so.linear_solver_type = ceres::DENSE_QR;
@@ -137,24 +134,74 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   ProgressCallback progress(options.progress);
   if (options.progress) so.callbacks.push_back(&progress);
   quiet_glog();
+
+  // Ceres keeps bounds by projecting its steps, which stalls while a
+  // parameter that belongs at its bound is still free: the steps the
+  // linear model asks for leave the box, and the trust region shrinks to
+  // nothing (lambert + cook-torrance on a felt, f0 at 1: cost 1581 where
+  // 1557 is nine iterations away). A solve that ends with parameters at a
+  // bound the gradient pushes them against is followed by one with them
+  // held there; a held parameter whose gradient then points into the box is
+  // let go. At most kSolves solves, their iterations summed.
+  constexpr int kSolves = 4;
+  std::vector<int> held;
+  model::FitSummary s;
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &cp, &summary);
+  int jacobians = 0, residuals = 0, iterations = 0;
+  for (int solve = 0; solve < kSolves; ++solve) {
+    ceres::Problem::Options problem_options;
+    problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+    problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
+    ceres::Problem cp(problem_options);
+    cp.AddResidualBlock(new WholeCost(problem, options.threads), nullptr, x.data());
+    for (int i = 0; i < p; ++i) {
+      if (std::isfinite(lower[i])) cp.SetParameterLowerBound(x.data(), i, lower[i]);
+      if (std::isfinite(upper[i])) cp.SetParameterUpperBound(x.data(), i, upper[i]);
+    }
+    if (!held.empty()) cp.SetManifold(x.data(), new ceres::SubsetManifold(p, held));
+    ceres::Solver::Summary this_solve;
+    progress.earlier = iterations;
+    progress.again = solve > 0;
+    ceres::Solve(so, &cp, &this_solve);
+    if (solve == 0) s.initial_cost = this_solve.initial_cost;
+    summary = this_solve;
+    jacobians += this_solve.num_jacobian_evaluations;
+    residuals += this_solve.num_residual_evaluations;
+    iterations += std::max(static_cast<int>(this_solve.iterations.size()) - 1, 0);
+    if (this_solve.termination_type == ceres::FAILURE) break;
+    bool at_bound = false;
+    for (int i = 0; i < p; ++i) at_bound |= x[i] <= lower[i] || x[i] >= upper[i];
+    if (!at_bound) break;
+    double cost = 0;
+    std::vector<double> gradient(static_cast<std::size_t>(p));
+    if (!problem.cost_and_gradient(x.data(), options.threads, &cost, gradient.data())) break;
+    std::vector<int> pushed;
+    for (int i = 0; i < p; ++i) {
+      const double g = gradient[static_cast<std::size_t>(i)];
+      if ((x[i] <= lower[i] && g > 0) || (x[i] >= upper[i] && g < 0)) pushed.push_back(i);
+    }
+    if (pushed == held || static_cast<int>(pushed.size()) == p) break;
+    held = pushed;
+  }
   model.set_free(x.data());
 
-  model::FitSummary s;
   s.fitter = "ceres";
   s.metric = name(options.metric);
-  s.termination = summary.message + " (" + std::to_string(summary.num_jacobian_evaluations) +
-                  " Jacobian, " + std::to_string(summary.num_residual_evaluations) +
-                  " residual evaluations)";
+  s.termination = summary.message + " (" + std::to_string(jacobians) + " Jacobian, " +
+                  std::to_string(residuals) + " residual evaluations)";
+  if (!held.empty()) {
+    std::string names;
+    for (int i : held) names += (names.empty() ? "" : ", ") + problem.parameter_name(i);
+    s.termination += "; held at their bounds for a final solve: " + names;
+  }
   s.converged = summary.termination_type == ceres::CONVERGENCE;
-  s.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  s.iterations = iterations;
   // Ceres reports half the sum of squares, and -1 for a cost it could not
   // evaluate.
   const auto cost = [](double half) {
     return half < 0 ? std::numeric_limits<double>::quiet_NaN() : 2 * half;
   };
-  s.initial_cost = cost(summary.initial_cost);
+  s.initial_cost = cost(s.initial_cost);
   s.final_cost = cost(summary.final_cost);
   s.iterations = std::max(s.iterations, 0);
   s.samples = problem.samples();

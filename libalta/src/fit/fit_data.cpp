@@ -42,4 +42,23 @@ FitData FitData::from_samples(const stream::Header& header, const stream::Sample
   return d;
 }
 
+FitData FitData::subsample(std::size_t at_most) const {
+  FitData d;
+  d.header_ = header_;
+  const std::size_t n = count(),
+                    stride =
+                        at_most == 0 ? n : std::max<std::size_t>(1, (n + at_most - 1) / at_most);
+  const std::size_t channels = static_cast<std::size_t>(header_.dim_out);
+  d.samples_.reset(6, header_.dim_out, false);
+  std::size_t s = 0;
+  while (s < n) {
+    const SampleBlocks::Slice to = d.samples_.extend((n - s + stride - 1) / stride);
+    for (std::size_t k = 0; k < to.count; ++k, s += stride) {
+      std::copy(direction(s), direction(s) + 6, to.inputs + 6 * k);
+      std::copy(value(s), value(s) + channels, to.values + channels * k);
+    }
+  }
+  return d;
+}
+
 }  // namespace alta::fit

@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "alta/error.h"
 #include "alta/io/number_format.h"
 #include "fit/ceres_fitter.h"
 #include "fit/eigen_fitter.h"
+#include "fit/global_search.h"
 #include "fit/ipopt_fitter.h"
 #include "fit/nlopt_fitter.h"
 #include "fit/uncertainty.h"
@@ -40,13 +42,22 @@ const FitterEntry* find_fitter(const std::string& name) {
   return nullptr;
 }
 
-// A random start for --multistart: uniform within a parameter's bounds when
-// both are finite; otherwise uniform within [x0 - h, x0 + h], h = max(|x0|, 1)
-// around the model's start x0, cut by the bound there is (kd = 0.5 with
-// lower bound 0 draws from [0, 1.5]).
-void random_start(const std::vector<double>& x0, const std::vector<double>& lower,
-                  const std::vector<double>& upper, std::mt19937& rng, double* x) {
+// A random start for --multistart: within a parameter's search range
+// (global_search.h: roughness and exponents log-uniformly, so that a
+// roughness of 0.002 is drawn as often as one of 0.2), else uniform within
+// its bounds when both are finite, else uniform within [x0 - h, x0 + h],
+// h = max(|x0|, 1) around the model's start x0, cut by the bound there is
+// (kd = 0.5 with lower bound 0 draws from [0, 1.5]).
+void random_start(const model::Model& model, const std::vector<double>& x0,
+                  const std::vector<double>& lower, const std::vector<double>& upper,
+                  std::mt19937& rng, double* x) {
   for (std::size_t i = 0; i < x0.size(); ++i) {
+    if (const model::ScanRange r = search_range(model, static_cast<int>(i)); !r.empty()) {
+      const double t = std::uniform_real_distribution<double>(0, 1)(rng);
+      x[i] = r.log ? std::exp(std::log(r.lower) + t * (std::log(r.upper) - std::log(r.lower)))
+                   : r.lower + t * (r.upper - r.lower);
+      continue;
+    }
     double lo = lower[i], hi = upper[i];
     if (!std::isfinite(lo) || !std::isfinite(hi)) {
       const double h = std::max(std::abs(x0[i]), 1.0);
@@ -55,6 +66,64 @@ void random_start(const std::vector<double>& x0, const std::vector<double>& lowe
     }
     x[i] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(rng) : lo;
   }
+}
+
+std::string ordinal(std::size_t n) {
+  static const char* const words[] = {"first", "second", "third", "fourth", "fifth"};
+  return n < 5 ? words[n] : std::to_string(n + 1) + "th";
+}
+
+// A local fit of model to data by the chosen fitter, which reports its
+// progress; exploring: one of the global stage's, on its subsample.
+using LocalFit = std::function<model::FitSummary(model::Model&, const FitData&, bool exploring)>;
+
+// The global stage (FitOptions::global): local fits on the problem's
+// samples from the scan's best points and from the model's own start. The
+// best result is the fit when the problem holds every sample (not large);
+// otherwise a last local fit refines it on all of data's. Leaves the model at the
+// result; the summary counts the work of every local fit.
+model::FitSummary global_stage(model::Model& model, const Problem& problem,
+                               const ScaleProjection& scales, const FitOptions& options,
+                               const LocalFit& local_fit, const FitData& data, bool large) {
+  const auto began = std::chrono::steady_clock::now();
+  Scan scan = scan_starts(problem, scales, 3, options.threads, options.seed);
+  const std::size_t scanned = scan.starts.size();
+  scan.starts.push_back(problem.start());
+  model::Model trial = model;
+  model::FitSummary best;
+  std::vector<double> best_x(scan.starts.back().size());
+  std::size_t from = 0;
+  int iterations = 0;
+  for (std::size_t k = 0; k < scan.starts.size(); ++k) {
+    trial.set_free(scan.starts[k].data());
+    const model::FitSummary s = local_fit(trial, problem.data(), true);
+    iterations += s.iterations;
+    if (k == 0 || s.final_cost < best.final_cost ||
+        (std::isnan(best.final_cost) && !std::isnan(s.final_cost))) {
+      best = s;
+      from = k;
+      trial.get_free(best_x.data());
+    }
+  }
+  model.set_free(best_x.data());
+  if (large) {
+    const double initial_cost = best.initial_cost;
+    best = local_fit(model, data, false);
+    best.initial_cost = initial_cost;
+    iterations += best.iterations;
+  }
+  best.iterations = iterations;
+  best.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  std::string how = "global stage: ";
+  if (!scan.parameters.empty())
+    how += std::to_string(scan.points) + " points of " + scan.parameters + " scanned, ";
+  how += std::to_string(scan.starts.size()) + " local fits on " +
+         std::to_string(problem.samples()) + " samples, the best from " +
+         (from == scanned ? std::string("the model's own start")
+                          : "the scan's " + ordinal(from) + " minimum");
+  if (large) how += ", then refined on every sample";
+  best.termination += "; " + how;
+  return best;
 }
 
 }  // namespace
@@ -126,22 +195,26 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
                     " channels but the data has " + std::to_string(data.channels()));
   check_fittable(model);
   const FitterEntry& fitter = *find_fitter(options.fitter);
-  // The fitters report iterations and costs; which start, and the time
-  // over all starts, are added here.
+  // The fitters report iterations and costs; which start, whether the
+  // global stage is exploring, and the time over all starts, are added
+  // here.
   const auto began = std::chrono::steady_clock::now();
   int start = 0;
+  bool exploring = false;
   FitOptions each = options;
   if (options.progress)
     each.progress = [&](const FitProgress& from_fitter) {
       FitProgress p = from_fitter;
       p.start = start;
       p.starts = options.multistart;
+      p.exploring = exploring;
       p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
       options.progress(p);
     };
-  const auto fit_from_here = [&](int k) {
-    start = k;
-    model::FitSummary s = fitter.fit(model, data, each);
+  // One local fit, whose last report is its summary.
+  const LocalFit local_fit = [&](model::Model& m, const FitData& on, bool explore) {
+    exploring = explore;
+    model::FitSummary s = fitter.fit(m, on, each);
     if (each.progress) {
       FitProgress done;
       done.iteration = s.iterations;
@@ -151,14 +224,43 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
     }
     return s;
   };
+  const auto fit_from_here = [&](int k) {
+    start = k;
+    return local_fit(model, data, false);
+  };
   const int p = model.free_count();
   std::vector<double> x0(static_cast<std::size_t>(p)), lower(x0.size()), upper(x0.size());
   model.get_free(x0.data());
   model.free_bounds(lower.data(), upper.data());
 
-  model::FitSummary best = fit_from_here(0);
+  // The global stage explores a subsample (all of a small dataset's
+  // samples); its problem also projects the scales of --multistart's
+  // random starts.
+  std::optional<FitData> subsample;
+  const bool large = options.global && data.count() > options.global_samples;
+  if (large) subsample = data.subsample(options.global_samples);
+  const FitData& explored = large ? *subsample : data;
+  std::optional<Problem> problem;
+  std::optional<ScaleProjection> scales;
+  if (options.global) {
+    // A subsample without a sample within --max-theta explores nothing;
+    // the fit itself says what is wrong with the data.
+    try {
+      problem.emplace(model, explored, options);
+      scales.emplace(*problem);
+    } catch (const DataError&) {
+      problem.reset();
+    }
+  }
+
+  model::FitSummary best;
+  if (problem) {
+    best = global_stage(model, *problem, *scales, options, local_fit, data, large);
+  } else {
+    best = fit_from_here(0);
+  }
   if (options.multistart > 1) {
-    // The model's start first, then random ones; the lowest final cost
+    // The first start's result, then random ones; the lowest final cost
     // wins, and the summary counts the work of every start.
     std::vector<double> best_x(x0.size()), x(x0.size());
     model.get_free(best_x.data());
@@ -167,7 +269,8 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
     double seconds = best.seconds;
     std::mt19937 rng(options.seed);
     for (int k = 1; k < options.multistart; ++k) {
-      random_start(x0, lower, upper, rng, x.data());
+      random_start(model, x0, lower, upper, rng, x.data());
+      if (scales) scales->project(x.data(), options.threads);
       model.set_free(x.data());
       const model::FitSummary s = fit_from_here(k);
       iterations += s.iterations;
@@ -179,9 +282,10 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
       }
     }
     model.set_free(best_x.data());
-    best.termination += "; best of " + std::to_string(options.multistart) + " starts: " +
-                        (best_start == 0 ? std::string("the model's own")
-                                         : "random start " + std::to_string(best_start));
+    best.termination +=
+        "; best of " + std::to_string(options.multistart) + " starts: " +
+        (best_start == 0 ? std::string(problem ? "the global stage's" : "the model's own")
+                         : "random start " + std::to_string(best_start));
     best.initial_cost = initial_cost;
     best.iterations = iterations;
     best.seconds = seconds;

@@ -115,21 +115,23 @@ bool Problem::gradient(const double* x, std::size_t begin, std::size_t end, doub
   return std::isfinite(*ss) && g.allFinite();
 }
 
-void Problem::for_each_block(int threads, const std::function<void(std::size_t)>& fn) const {
-  const std::size_t n = blocks();
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
   const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), n);
   if (t <= 1) {
-    for (std::size_t b = 0; b < n; ++b) fn(b);
+    for (std::size_t i = 0; i < n; ++i) fn(i);
     return;
   }
-  // Blocks dealt round-robin: they all cost about the same.
   std::vector<std::jthread> pool;
   pool.reserve(t - 1);
   for (std::size_t k = 1; k < t; ++k)
     pool.emplace_back([&, k] {
-      for (std::size_t b = k; b < n; b += t) fn(b);
+      for (std::size_t i = k; i < n; i += t) fn(i);
     });
-  for (std::size_t b = 0; b < n; b += t) fn(b);
+  for (std::size_t i = 0; i < n; i += t) fn(i);
+}
+
+void Problem::for_each_block(int threads, const std::function<void(std::size_t)>& fn) const {
+  parallel_for(blocks(), threads, fn);
 }
 
 bool Problem::cost(const double* x, int threads, double* sum) const {
@@ -190,9 +192,20 @@ std::vector<double> Problem::jacobi_scale(const double* x, int threads) const {
 }
 
 void compressed_residual(const Eigen::MatrixXd& gram, Eigen::MatrixXd& r) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
+  // The root of D^-1 G D^-1, D = sqrt(diag G), then R = root D. An eigen
+  // solver's error is relative to the matrix's norm: unscaled, a Jacobian
+  // column of 1e10 (a scale next to a needle-thin lobe) would swamp a cost
+  // of 1e3, and the cost the fitter sees, r^T r, would be noise.
+  const Eigen::Index n = gram.rows();
+  Eigen::VectorXd d(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double g = gram(i, i);
+    d[i] = g > 0 && std::isfinite(g) ? std::sqrt(g) : 1.0;
+  }
+  const Eigen::MatrixXd scaled =
+      d.cwiseInverse().asDiagonal() * gram * d.cwiseInverse().asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
   const Eigen::VectorXd root = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-  r = root.asDiagonal() * eig.eigenvectors().transpose();
+  r = root.asDiagonal() * eig.eigenvectors().transpose() * d.asDiagonal();
 }
-
 }  // namespace alta::fit

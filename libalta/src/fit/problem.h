@@ -22,6 +22,10 @@
 
 namespace alta::fit {
 
+// Runs fn(i) for every i in [0, n) on up to `threads` std::threads, the
+// indices dealt round-robin (for work items that cost about the same).
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
+
 class Problem {
  public:
   static constexpr std::size_t kBlockSamples = 2048;
@@ -31,6 +35,10 @@ class Problem {
   Problem(const model::Model& model, const FitData& data, const FitOptions& options);
 
   const model::Model& model() const { return *model_; }
+  const FitData& data() const { return *data_; }
+  Metric metric() const { return metric_; }
+  // The index in data() of the fit's i-th sample.
+  std::size_t sample(std::size_t i) const { return samples_[i]; }
   int parameters() const { return p_; }
   std::size_t samples() const { return samples_.size(); }
   std::size_t blocks() const { return (samples_.size() + kBlockSamples - 1) / kBlockSamples; }

@@ -89,7 +89,9 @@ std::vector<std::string> energy_warnings(const model::Model& model) {
 std::function<void(const FitProgress&)> progress_line(
     std::function<bool()> due, std::function<void(const std::string&)> show) {
   return [due = std::move(due), show = std::move(show), start = -1](const FitProgress& p) mutable {
-    if (p.start == start && !due()) return;
+    // A start's first report, and each local fit's first (iteration 0,
+    // the global stage's several in one start), are always drawn.
+    if (p.start == start && (p.iteration != 0 || p.done) && !due()) return;
     start = p.start;
     char line[160];
     if (p.starts > 1)
@@ -98,7 +100,7 @@ std::function<void(const FitProgress&)> progress_line(
     else
       std::snprintf(line, sizeof line, "iteration %d, cost %.3g, %.1f s", p.iteration, p.cost,
                     p.seconds);
-    show(line);
+    show(p.exploring ? std::string("global stage, ") + line : std::string(line));
   };
 }
 

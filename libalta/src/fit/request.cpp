@@ -18,6 +18,7 @@ std::vector<std::pair<const char*, bool>> analytic_only(const FitRequest& r) {
   return {{"model", r.model.has_value()},
           {"algorithm", r.algorithm.has_value()},
           {"multistart", r.multistart.has_value()},
+          {"no_global", r.no_global.has_value()},
           {"init", r.init.has_value()},
           {"metric", r.metric.has_value()},
           {"max_theta", r.max_theta.has_value()},
@@ -117,6 +118,7 @@ FitOptions analytic_options(const FitRequest& r) {
   o.fitter = r.fitter.value_or("ceres");
   o.algorithm = r.algorithm.value_or("");
   if (r.multistart) o.multistart = *r.multistart;
+  o.global = !r.no_global.value_or(false);
   o.metric = parse_metric(r.metric.value_or("l2"));
   if (r.max_theta) o.max_theta = *r.max_theta * std::numbers::pi / 180;
   if (r.max_iterations) o.max_iterations = *r.max_iterations;

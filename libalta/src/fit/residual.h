@@ -31,4 +31,23 @@ T residual(Metric metric, const T& f, double y, double cos_i) {
   return f - y;
 }
 
+// The weight w with which the metric's residual is w (f - y), or nearly:
+// where the metric is linear in f (l2, relative, cosine) exactly, and for
+// log its linearization at f = y, d/df ln(1 + f cos_i) = cos_i / (1 + y
+// cos_i). Scales that enter a model linearly are solved for by weighted
+// least squares with it (global_search.h).
+inline double linear_weight(Metric metric, double y, double cos_i) {
+  switch (metric) {
+    case Metric::kL2:
+      return 1;
+    case Metric::kRelative:
+      return y > 0 ? 1 / y : 0;
+    case Metric::kLog:
+      return cos_i / (1 + y * cos_i);
+    case Metric::kCosine:
+      return cos_i;
+  }
+  return 1;
+}
+
 }  // namespace alta::fit

@@ -26,6 +26,11 @@ class FitData : private stream::SampleSink {
   // Converts samples already in memory.
   static FitData from_samples(const stream::Header& header, const stream::SampleBlock& samples);
 
+  // Every k-th sample, k the smallest stride that keeps at most
+  // `at_most` of them (all of them when there are no more): what a global
+  // search explores before the local fit sees every sample.
+  FitData subsample(std::size_t at_most) const;
+
   std::size_t count() const { return samples_.count(); }
   int channels() const { return header_.dim_out; }
   const stream::Header& header() const { return header_; }

@@ -26,9 +26,11 @@ enum class Metric {
 
 // Where a fit is, for a progress display: passed to FitOptions::progress.
 struct FitProgress {
-  int start = 0;   // which start of --multistart: 0 the model's own, then 1, 2, ...
+  // Which start of --multistart: 0 the global stage's (or, without it, the
+  // model's own), then the random ones 1, 2, ...
+  int start = 0;
   int starts = 1;  // FitOptions::multistart
-  // The fitter's iteration within this start: 0 at the starting point;
+  // The fitter's iteration within this local fit: 0 at its starting point;
   // for nlopt, which has no common notion of an iteration, its evaluation
   // count (as FitSummary::iterations).
   int iteration = 0;
@@ -36,9 +38,14 @@ struct FitProgress {
   // evaluated so far), as FitSummary's costs.
   double cost = 0;
   double seconds = 0;  // since fit() began, over every start
-  // The start's last report, after the fitter returned: iteration and cost
-  // are then its summary's iterations and final cost.
+  // The local fit's last report, after the fitter returned: iteration and
+  // cost are then its summary's iterations and final cost.
   bool done = false;
+  // A local fit of the global stage (FitOptions::global), on its subsample:
+  // one from each of the scan's best points and one from the model's start,
+  // each ending with a done report; then, for a dataset larger than the
+  // subsample, the fit to every sample (not exploring) from the best.
+  bool exploring = false;
 };
 
 struct FitOptions {
@@ -50,6 +57,15 @@ struct FitOptions {
   // within the parameters' bounds) and keeps the best.
   int multistart = 1;
   unsigned seed = 1;
+  // The global stage before the local fit (global_search.h): the scales
+  // that enter the model linearly solved for, a scan of the other
+  // parameters over their ranges, local fits from the best points of the
+  // scan and from the model's own start on a subsample of at most
+  // global_samples samples; the best is then fitted to every sample. With
+  // multistart, random starts get their scales solved for too. Off: the
+  // fit starts from the model's values only (--init's, for speed).
+  bool global = true;
+  std::size_t global_samples = 20000;
   Metric metric = Metric::kL2;
   // Samples with theta_i or theta_o above this (radians) are left out; by
   // default none for l2, relative and log, and 80 degrees for cosine.

@@ -31,7 +31,10 @@ struct FitRequest {
   std::optional<std::string> init;
   std::optional<std::string> algorithm;  // FitOptions::algorithm
   std::optional<int> multistart;         // FitOptions::multistart
-  std::optional<std::string> metric;     // l2 (default), relative, log, cosine
+  // Skips the global stage (FitOptions::global): the fit starts from the
+  // model's values (--init's) only.
+  std::optional<bool> no_global;
+  std::optional<std::string> metric;  // l2 (default), relative, log, cosine
   // Leaves out samples with theta_i or theta_o above this, in degrees, in
   // (0, 90] (default: 80 for the cosine metric, none otherwise).
   std::optional<double> max_theta;

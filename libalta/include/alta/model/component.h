@@ -30,6 +30,16 @@ namespace alta::model {
 
 enum class ComponentKind { kLobe, kFactor };
 
+// Where a global search looks for a parameter's value before a local fit
+// (fit's global stage, --multistart): over [lower, upper], evenly or on a
+// log scale. Unset (lower >= upper): the parameter's bounds, evenly, when
+// both are finite; not searched otherwise.
+struct ScanRange {
+  double lower = 0, upper = 0;
+  bool log = false;
+  bool empty() const { return !(lower < upper); }
+};
+
 struct ParameterInfo {
   std::string name;
   double initial = 0;  // starting value of a fit
@@ -37,6 +47,7 @@ struct ParameterInfo {
   double upper = std::numeric_limits<double>::infinity();
   bool per_channel = false;  // default: one value per channel, or shared
   std::string description;
+  ScanRange scan = {};
 };
 
 struct ComponentInfo {

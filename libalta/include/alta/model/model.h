@@ -66,6 +66,13 @@ class Model {
   void get_free(double* x) const;
   void set_free(const double* x);
   void free_bounds(double* lower, double* upper) const;
+  // Where free parameter i lives: terms()[term].factors[factor]
+  // .parameters[parameter], its value for `channel` (-1: shared).
+  struct FreeSlot {
+    std::size_t term, factor, parameter;
+    int channel;
+  };
+  const FreeSlot& free_slot(int i) const { return free_slots_[static_cast<std::size_t>(i)]; }
 
   // Every channel of the model at g, from the free parameters x.
   template <class T>
@@ -111,10 +118,6 @@ class Model {
   struct Source {
     int slot;
     double constant;
-  };
-  struct FreeSlot {
-    std::size_t term, factor, parameter;
-    int channel;  // -1: shared
   };
 
   int channels_ = 1;

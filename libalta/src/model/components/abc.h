@@ -17,9 +17,15 @@ struct Abc : ComponentOf<Abc> {
         "abc",
         ComponentKind::kLobe,
         {{"A", 1.0, 0.0, detail::kInf, true, "lobe height"},
-         {"B", 50.0, 0.0, detail::kInf, false, "lobe sharpness"},
-         {"C", 1.5, 0.0, detail::kInf, false, "lobe fall-off exponent"},
-         {"ior", 1.5, 1.0, 100.0, false, "index of refraction of the Fresnel term"}},
+         {"B", 50.0, 0.0, detail::kInf, false, "lobe sharpness", detail::kExponentScan},
+         {"C", 1.5, 0.0, detail::kInf, false, "lobe fall-off exponent", {0.1, 4.0, true}},
+         {"ior",
+          1.5,
+          1.0,
+          100.0,
+          false,
+          "index of refraction of the Fresnel term",
+          {1.05, 4.0, true}}},
         "F(ior, v.h) * D * G / (pi cos_i cos_o), D = A / (1 + B (1 - cos th_h))^C, "
         "G = min(1, 2 cos_h cos_i / v.h, 2 cos_h cos_o / v.h), F the unpolarized dielectric "
         "Fresnel term",

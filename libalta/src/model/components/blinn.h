@@ -11,12 +11,13 @@ namespace alta::model {
 
 struct Blinn : ComponentOf<Blinn> {
   static const ComponentInfo& info_of() {
-    static const ComponentInfo info{"blinn",
-                                    ComponentKind::kLobe,
-                                    {{"ks", 0.5, 0.0, detail::kInf, true, "specular albedo"},
-                                     {"n", 20.0, 0.0, 1e6, false, "exponent"}},
-                                    "ks * cos^n th_h",
-                                    /*scaled_by_first=*/true};
+    static const ComponentInfo info{
+        "blinn",
+        ComponentKind::kLobe,
+        {{"ks", 0.5, 0.0, detail::kInf, true, "specular albedo"},
+         {"n", 20.0, 0.0, 1e6, false, "exponent", detail::kExponentScan}},
+        "ks * cos^n th_h",
+        /*scaled_by_first=*/true};
     return info;
   }
   template <class T>
@@ -29,12 +30,13 @@ struct Blinn : ComponentOf<Blinn> {
 
 struct BlinnPhongNormalized : ComponentOf<BlinnPhongNormalized> {
   static const ComponentInfo& info_of() {
-    static const ComponentInfo info{"blinn-phong-normalized",
-                                    ComponentKind::kLobe,
-                                    {{"ks", 0.1, 0.0, detail::kInf, true, "specular albedo"},
-                                     {"n", 20.0, 0.0, 1e6, false, "exponent"}},
-                                    "ks * (n + 2) / (2 pi) * cos^n th_h",
-                                    /*scaled_by_first=*/true};
+    static const ComponentInfo info{
+        "blinn-phong-normalized",
+        ComponentKind::kLobe,
+        {{"ks", 0.1, 0.0, detail::kInf, true, "specular albedo"},
+         {"n", 20.0, 0.0, 1e6, false, "exponent", detail::kExponentScan}},
+        "ks * (n + 2) / (2 pi) * cos^n th_h",
+        /*scaled_by_first=*/true};
     return info;
   }
   template <class T>

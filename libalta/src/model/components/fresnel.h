@@ -32,7 +32,7 @@ struct Fresnel : ComponentOf<Fresnel> {
     static const ComponentInfo info{
         "fresnel",
         ComponentKind::kFactor,
-        {{"eta", 1.5, 1.0, 100.0, false, "relative index of refraction"}},
+        {{"eta", 1.5, 1.0, 100.0, false, "relative index of refraction", {1.05, 4.0, true}}},
         "(g - c)^2 / (2 (g + c)^2) (1 + ((c (g + c) - 1) / (c (g - c) + 1))^2), c = v.h, "
         "g = sqrt(eta^2 + c^2 - 1)"};
     return info;

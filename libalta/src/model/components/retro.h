@@ -26,7 +26,7 @@ struct RetroBlinn : ComponentOf<RetroBlinn> {
         "retro-blinn",
         ComponentKind::kLobe,
         {{"ks", 1.0, 0.0, detail::kInf, true, "retro-reflection albedo"},
-         {"n", 10.0, 0.0, 1e6, false, "exponent"}},
+         {"n", 10.0, 0.0, 1e6, false, "exponent", detail::kExponentScan}},
         "ks * max(0, K.z)^n, K = normalize(V.x - L.x, V.y - L.y, V.z + L.z)",
         /*scaled_by_first=*/true};
     return info;
@@ -46,7 +46,7 @@ struct RetroBeckmann : ComponentOf<RetroBeckmann> {
         "retro-beckmann",
         ComponentKind::kLobe,
         {{"ks", 0.5, 0.0, detail::kInf, true, "retro-reflection albedo"},
-         {"alpha", 0.3, 1e-4, 10.0, false, "roughness"}},
+         {"alpha", 0.3, 1e-4, 10.0, false, "roughness", detail::kRoughnessScan}},
         "ks * exp((K.z^2 - 1) / (alpha^2 K.z^2)) / (4 pi alpha^2 K.z^4), K = normalize(V.x - "
         "L.x, V.y - L.y, V.z + L.z)",
         /*scaled_by_first=*/true};

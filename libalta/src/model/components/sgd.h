@@ -40,7 +40,7 @@ struct Sgd : ComponentOf<Sgd> {
         "sgd",
         ComponentKind::kLobe,
         {{"rhoS", 0.1, 0.0, detail::kInf, true, "specular albedo"},
-         {"alpha", 0.05, 1e-6, detail::kInf, false, "distribution width"},
+         {"alpha", 0.05, 1e-6, detail::kInf, false, "distribution width", detail::kRoughnessScan},
          {"p", 0.5, 0.0, 10.0, false, "distribution shape (shift of the gamma distribution)"},
          {"kap", 50.0, 0.0, detail::kInf, false, "distribution normalization"},
          {"f0", 0.05, 0.0, detail::kInf, false, "Fresnel: reflectance at normal incidence"},

@@ -62,7 +62,8 @@ struct SmithBeckmann : ComponentOf<SmithBeckmann> {
     static const ComponentInfo info{
         "smith-beckmann",
         ComponentKind::kFactor,
-        {{"alpha", 0.3, 1e-4, 10.0, false, "Beckmann roughness of the shadowing"}},
+        {{"alpha", 0.3, 1e-4, 10.0, false, "Beckmann roughness of the shadowing",
+          detail::kRoughnessScan}},
         "G1(L) G1(V), G1 = 2 / (1 + erf(a) + exp(-a^2) / (a sqrt(pi))), a = 1 / (alpha tan th)"};
     return info;
   }
@@ -74,11 +75,11 @@ struct SmithBeckmann : ComponentOf<SmithBeckmann> {
 
 struct SmithGgx : ComponentOf<SmithGgx> {
   static const ComponentInfo& info_of() {
-    static const ComponentInfo info{
-        "smith-ggx",
-        ComponentKind::kFactor,
-        {{"alpha", 0.3, 1e-4, 10.0, false, "GGX roughness of the shadowing"}},
-        "G1(L) G1(V), G1 = 2 / (1 + sqrt(1 + alpha^2 tan^2 th))"};
+    static const ComponentInfo info{"smith-ggx",
+                                    ComponentKind::kFactor,
+                                    {{"alpha", 0.3, 1e-4, 10.0, false,
+                                      "GGX roughness of the shadowing", detail::kRoughnessScan}},
+                                    "G1(L) G1(V), G1 = 2 / (1 + sqrt(1 + alpha^2 tan^2 th))"};
     return info;
   }
   template <class T>
@@ -92,7 +93,8 @@ struct Walter : ComponentOf<Walter> {
     static const ComponentInfo info{
         "walter",
         ComponentKind::kFactor,
-        {{"alpha", 0.3, 1e-4, 10.0, false, "Beckmann roughness of the shadowing"}},
+        {{"alpha", 0.3, 1e-4, 10.0, false, "Beckmann roughness of the shadowing",
+          detail::kRoughnessScan}},
         "G1(L) G1(V), G1 = (3.535 a + 2.181 a^2) / (1 + 2.276 a + 2.577 a^2) for a < 1.6, else "
         "1, a = 1 / (alpha tan th)"};
     return info;

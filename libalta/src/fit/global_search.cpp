@@ -1,0 +1,259 @@
+#include "fit/global_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <tuple>
+
+#include "alta/fit/qp.h"
+#include "fit/residual.h"
+
+namespace alta::fit {
+namespace {
+
+constexpr int kScanBudget = 320;
+constexpr int kMaxPerAxis = 48;
+constexpr int kMaxGridAxes = 5;
+
+// Value j of n cell centres over range.
+double cell_centre(const model::ScanRange& r, int j, int n) {
+  const double t = (j + 0.5) / n;
+  if (r.log) return std::exp(std::log(r.lower) + t * (std::log(r.upper) - std::log(r.lower)));
+  return r.lower + t * (r.upper - r.lower);
+}
+
+double random_in(const model::ScanRange& r, std::mt19937& rng) {
+  const double t = std::uniform_real_distribution<double>(0, 1)(rng);
+  if (r.log) return std::exp(std::log(r.lower) + t * (std::log(r.upper) - std::log(r.lower)));
+  return r.lower + t * (r.upper - r.lower);
+}
+
+// The nonlinear parameters a scan sets, each with the free indices of its
+// values (one, or one per channel).
+struct Axis {
+  model::ScanRange range;
+  std::vector<int> slots;
+  std::string name;
+};
+
+std::vector<Axis> scan_axes(const model::Model& model, const ScaleProjection& scales) {
+  std::vector<Axis> axes;
+  std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> keys;
+  for (int i = 0; i < model.free_count(); ++i) {
+    if (scales.is_scale(i)) continue;
+    const model::ScanRange r = search_range(model, i);
+    if (r.empty()) continue;
+    const auto& s = model.free_slot(i);
+    const auto key = std::make_tuple(s.term, s.factor, s.parameter);
+    const auto at = std::find(keys.begin(), keys.end(), key);
+    if (at != keys.end()) {
+      axes[static_cast<std::size_t>(at - keys.begin())].slots.push_back(i);
+      continue;
+    }
+    keys.push_back(key);
+    const auto& inst = model.terms()[s.term].factors[s.factor];
+    axes.push_back({r, {i}, inst.label + "." + inst.parameters[s.parameter].name});
+  }
+  return axes;
+}
+
+}  // namespace
+
+model::ScanRange search_range(const model::Model& model, int i) {
+  const auto& s = model.free_slot(i);
+  const auto& inst = model.terms()[s.term].factors[s.factor];
+  const model::Parameter& p = inst.parameters[s.parameter];
+  model::ScanRange r = inst.component->info().parameters[s.parameter].scan;
+  if (r.empty()) {
+    if (!std::isfinite(p.lower) || !std::isfinite(p.upper)) return {};
+    r = {p.lower, p.upper, false};
+  }
+  r.lower = std::max(r.lower, p.lower);
+  r.upper = std::min(r.upper, p.upper);
+  if (r.log && !(r.lower > 0)) r.log = false;
+  return r.empty() ? model::ScanRange{} : r;
+}
+
+ScaleProjection::ScaleProjection(const Problem& problem) : problem_(&problem) {
+  const model::Model& model = problem.model();
+  column_.assign(static_cast<std::size_t>(model.free_count()), -1);
+  std::vector<std::size_t> term_of;
+  for (int i = 0; i < model.free_count(); ++i) {
+    const auto& s = model.free_slot(i);
+    // A lobe's first parameter, when the lobe scales with it. A term's
+    // other factors (Fresnel, shadowing) are not linear in theirs.
+    if (s.factor != 0 || s.parameter != 0) continue;
+    if (!model.terms()[s.term].factors[0].component->info().scaled_by_first) continue;
+    const auto t = static_cast<std::size_t>(std::find(term_of.begin(), term_of.end(), s.term) -
+                                            term_of.begin());
+    if (t == term_of.size()) {
+      term_of.push_back(s.term);
+      terms_.emplace_back();
+    }
+    terms_[t].push_back(i);
+    column_[static_cast<std::size_t>(i)] = columns_++;
+  }
+}
+
+bool ScaleProjection::project(double* x, int threads) const {
+  if (columns_ == 0) return false;
+  const Problem& problem = *problem_;
+  const model::Model& model = problem.model();
+  const int p = problem.parameters(), channels = problem.data().channels();
+  const auto n = static_cast<Eigen::Index>(columns_);
+  const std::size_t terms = terms_.size();
+  // The model is b + sum over scales s_j of s_j a_j: b with every scale at
+  // 0, and a term's a_j (in the channels its scale's values serve) from the
+  // model with that term's scales at 1 and the others' at 0.
+  std::vector<double> base(x, x + p);
+  for (std::size_t i = 0; i < column_.size(); ++i)
+    if (column_[i] >= 0) base[i] = 0;
+  std::vector<std::vector<double>> unit(terms, base);
+  for (std::size_t t = 0; t < terms; ++t)
+    for (int i : terms_[t]) unit[t][static_cast<std::size_t>(i)] = 1;
+
+  const std::size_t blocks = problem.blocks();
+  std::vector<Eigen::MatrixXd> gram(blocks);
+  std::vector<Eigen::VectorXd> rhs(blocks);
+  parallel_for(blocks, threads, [&](std::size_t b) {
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(n), a(n);
+    std::vector<double> f0(static_cast<std::size_t>(channels));
+    std::vector<double> ft(terms * static_cast<std::size_t>(channels));
+    for (std::size_t i = problem.block_begin(b); i < problem.block_end(b); ++i) {
+      const std::size_t s = problem.sample(i);
+      const auto geometry = model::Geometry::from_cartesian(problem.data().direction(s));
+      const double* y = problem.data().value(s);
+      model.evaluate<double>(base.data(), geometry, f0.data());
+      for (std::size_t t = 0; t < terms; ++t)
+        model.evaluate<double>(unit[t].data(), geometry, ft.data() + t * f0.size());
+      for (int c = 0; c < channels; ++c) {
+        const double w = linear_weight(problem.metric(), y[c], geometry.cos_i);
+        if (w == 0) continue;
+        a.setZero();
+        for (std::size_t t = 0; t < terms; ++t)
+          for (int i : terms_[t]) {
+            const int served = model.free_slot(i).channel;
+            if (served < 0 || served == c)
+              a[column_[static_cast<std::size_t>(i)]] =
+                  w * (ft[t * f0.size() + static_cast<std::size_t>(c)] -
+                       f0[static_cast<std::size_t>(c)]);
+          }
+        g.selfadjointView<Eigen::Upper>().rankUpdate(a);
+        h += (w * (y[c] - f0[static_cast<std::size_t>(c)])) * a;
+      }
+    }
+    gram[b] = g.selfadjointView<Eigen::Upper>();
+    rhs[b] = h;
+  });
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(n);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    g += gram[b];
+    h += rhs[b];
+  }
+  if (!g.allFinite() || !h.allFinite()) return false;
+
+  // min 1/2 s^T G s - h^T s within the scales' bounds, in units where G
+  // has a unit diagonal; a scale without effect (a zero column) is left
+  // where the ridge puts it, at its bound nearest 0.
+  Eigen::VectorXd d(n);
+  for (Eigen::Index j = 0; j < n; ++j) d[j] = g(j, j) > 0 ? std::sqrt(g(j, j)) : 1.0;
+  QuadraticProgram qp;
+  qp.hessian = d.cwiseInverse().asDiagonal() * g * d.cwiseInverse().asDiagonal();
+  qp.hessian.diagonal().array() += 1e-10;
+  qp.gradient = -(h.array() / d.array()).matrix();
+  qp.constraints.resize(0, n);
+  qp.lower_bounds.resize(0);
+  qp.variable_lower.resize(n);
+  qp.variable_upper.resize(n);
+  for (std::size_t i = 0; i < column_.size(); ++i) {
+    const int j = column_[i];
+    if (j < 0) continue;
+    qp.variable_lower[j] = problem.lower()[i] * d[j];
+    qp.variable_upper[j] = problem.upper()[i] * d[j];
+  }
+  const QpSolution solution = solve_qp(qp, QpBackend::kGoldfarbIdnani);
+  if (solution.status != QpStatus::kOptimal) return false;
+  for (std::size_t i = 0; i < column_.size(); ++i)
+    if (const int j = column_[i]; j >= 0)
+      x[i] = std::clamp(solution.x[j] / d[j], problem.lower()[i], problem.upper()[i]);
+  return true;
+}
+
+Scan scan_starts(const Problem& problem, const ScaleProjection& scales, int count, int threads,
+                 unsigned seed) {
+  const model::Model& model = problem.model();
+  const std::vector<double> start = problem.start();
+  const std::vector<Axis> axes = scan_axes(model, scales);
+  const int k = static_cast<int>(axes.size());
+  Scan scan;
+  for (const auto& a : axes) scan.parameters += (scan.parameters.empty() ? "" : ", ") + a.name;
+
+  // The points: a grid (per_axis^k, its cells in row-major order) or
+  // random ones.
+  const bool grid = k <= kMaxGridAxes;
+  int per_axis = 1;
+  if (grid && k > 0) {
+    per_axis = std::clamp(static_cast<int>(std::floor(std::pow(kScanBudget, 1.0 / k) + 1e-9)), 2,
+                          kMaxPerAxis);
+  }
+  std::size_t points = 1;
+  if (grid)
+    for (int a = 0; a < k; ++a) points *= static_cast<std::size_t>(per_axis);
+  else
+    points = kScanBudget;
+  std::vector<std::vector<double>> x(points, start);
+  std::mt19937 rng(seed);
+  for (std::size_t q = 0; q < points; ++q) {
+    std::size_t rest = q;
+    for (int a = k - 1; a >= 0; --a) {
+      const auto& axis = axes[static_cast<std::size_t>(a)];
+      double v;
+      if (grid) {
+        v = cell_centre(axis.range, static_cast<int>(rest % static_cast<std::size_t>(per_axis)),
+                        per_axis);
+        rest /= static_cast<std::size_t>(per_axis);
+      } else {
+        v = random_in(axis.range, rng);
+      }
+      for (int i : axis.slots) x[q][static_cast<std::size_t>(i)] = v;
+    }
+  }
+  std::vector<double> cost(points, std::numeric_limits<double>::infinity());
+  parallel_for(points, threads, [&](std::size_t q) {
+    double c;
+    if (scales.size() > 0 && !scales.project(x[q].data(), 1)) return;
+    if (problem.cost(x[q].data(), 1, &c) && std::isfinite(c)) cost[q] = c;
+  });
+  scan.points = static_cast<int>(points);
+
+  // Points no grid neighbour beats (ties go to the lower index).
+  std::vector<std::size_t> minima;
+  for (std::size_t q = 0; q < points; ++q) {
+    if (!std::isfinite(cost[q])) continue;
+    bool lowest = true;
+    std::size_t stride = 1;
+    for (int a = k - 1; grid && a >= 0 && lowest; --a) {
+      const std::size_t j = (q / stride) % static_cast<std::size_t>(per_axis);
+      for (const std::size_t nb :
+           {j > 0 ? q - stride : q, j + 1 < static_cast<std::size_t>(per_axis) ? q + stride : q}) {
+        if (nb == q) continue;
+        if (cost[nb] < cost[q] || (cost[nb] == cost[q] && nb < q)) lowest = false;
+      }
+      stride *= static_cast<std::size_t>(per_axis);
+    }
+    if (lowest) minima.push_back(q);
+  }
+  std::sort(minima.begin(), minima.end(), [&](std::size_t a, std::size_t b) {
+    return cost[a] < cost[b] || (cost[a] == cost[b] && a < b);
+  });
+  if (minima.size() > static_cast<std::size_t>(count))
+    minima.resize(static_cast<std::size_t>(count));
+  for (std::size_t q : minima) scan.starts.push_back(x[q]);
+  return scan;
+}
+
+}  // namespace alta::fit

@@ -1,0 +1,76 @@
+// The global stage of an analytic fit (FitOptions::global): starting points
+// that know the data, so that the local fit begins in the basin of the best
+// fit and not in whichever basin lies around the components' default values.
+//
+//   Problem problem(model, data.subsample(20000), options);
+//   ScaleProjection scales(problem);
+//   std::vector<double> x = problem.start();
+//   scales.project(x.data(), 2);            // the best kd, ks for x's alpha
+//   Scan scan = scan_starts(problem, scales, 3, 2, seed);
+//
+// Two ideas carry it. The lobes' scales (kd, ks, A, ...) enter the model
+// linearly: for any values of the other parameters, the scales that fit best
+// solve a small non-negative least-squares problem, so a search needs to
+// explore only the nonlinear parameters (roughness, exponents, Fresnel
+// terms). And those are few: a grid over their search ranges (ScanRange,
+// roughness on a log scale over four decades) visits every basin a local fit
+// could end in.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "alta/model/component.h"
+#include "fit/problem.h"
+
+namespace alta::fit {
+
+// The free parameters that enter the problem's model linearly: each term's
+// lobe scale, the lobe's first parameter when its component is
+// scaled_by_first (kd, ks, A), per channel or shared.
+class ScaleProjection {
+ public:
+  explicit ScaleProjection(const Problem& problem);
+  // How many free parameters are scales.
+  int size() const { return columns_; }
+  bool is_scale(int free_index) const { return column_[static_cast<std::size_t>(free_index)] >= 0; }
+  // Replaces the scales in x by the ones that minimize the problem's metric
+  // within their bounds for x's other values: exactly where the metric is
+  // linear in the model (l2, relative, cosine), by its linearization at the
+  // data for log (residual.h's linear_weight). False, x unchanged, when
+  // there is no scale or the model is not finite at some sample.
+  bool project(double* x, int threads) const;
+
+ private:
+  const Problem* problem_;
+  // Per term with a free scale: the free indices of its scale's values.
+  std::vector<std::vector<int>> terms_;
+  std::vector<int> column_;  // per free index: its column, -1 for others
+  int columns_ = 0;
+};
+
+// Where a global search looks for free parameter i: its component's
+// ScanRange, or its bounds when both are finite, within its bounds; empty
+// when it is not searched (a scale, which is projected instead, or an
+// unbounded parameter without a range).
+model::ScanRange search_range(const model::Model& model, int free_index);
+
+struct Scan {
+  // Free-parameter vectors, scales projected, lowest cost first.
+  std::vector<std::vector<double>> starts;
+  int points = 0;          // points evaluated
+  std::string parameters;  // "beckmann.alpha", those scanned, comma-separated
+};
+
+// Scans the nonlinear free parameters over their search ranges, every value
+// of a per-channel parameter set alike: a grid of at most about 320 points
+// (cell centres, 48 per axis for one parameter, 17 for two, ...) up to five
+// scanned parameters, as many random points (seeded) beyond. The scales are
+// projected at every point and the point scored by the problem's cost. The
+// result holds up to `count` points that no grid neighbour beats, lowest
+// cost first (random points: the lowest), or the projected start when no
+// parameter is scanned.
+Scan scan_starts(const Problem& problem, const ScaleProjection& scales, int count, int threads,
+                 unsigned seed);
+
+}  // namespace alta::fit

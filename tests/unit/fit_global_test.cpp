@@ -1,0 +1,230 @@
+// The global stage of an analytic fit (FitOptions::global): starts that know
+// the data, and costs that are the data's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "alta/fit/fit_data.h"
+#include "alta/fit/fitter.h"
+#include "alta/model/model.h"
+#include "fit_test_util.h"
+
+namespace alta::fit {
+namespace {
+
+// A MERL slice of shared/data/merl-slices, read apart from alta's readers:
+// rows of theta_h theta_d phi_d r g b after the header.
+FitData merl_slice(const std::string& name) {
+  std::ifstream in(std::string(ALTA_SHARED_DATA) + "/merl-slices/" + name + ".alta");
+  stream::Header h;
+  h.parametrization = param::Parametrization::kRusinThTdPd;
+  h.dim_in = 3;
+  h.dim_out = 3;
+  stream::SampleBlock b(3, 3, false);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double u[3], y[3];
+    fields >> u[0] >> u[1] >> u[2] >> y[0] >> y[1] >> y[2];
+    b.push_back(u, y);
+  }
+  return FitData::from_samples(h, b);
+}
+
+// truth on the layout of a MERL slice: theta_h = (i / 90)^2 pi / 2 and
+// theta_d = j degrees, i, j < 90, at phi_d = 90 degrees, so that a sharp lobe
+// has many samples.
+FitData slice_of(const model::Model& truth) {
+  stream::Header h;
+  h.parametrization = param::Parametrization::kRusinThTdPd;
+  h.dim_in = 3;
+  h.dim_out = truth.channels();
+  stream::SampleBlock b(3, truth.channels(), false);
+  std::vector<double> y(static_cast<std::size_t>(truth.channels()));
+  for (int i = 0; i < 90; ++i)
+    for (int j = 0; j < 90; ++j) {
+      const double u[3] = {(i / 90.0) * (i / 90.0) * M_PI / 2, j * M_PI / 180, M_PI / 2};
+      truth.evaluate(h.parametrization, 3, u, 1, y.data());
+      b.push_back(u, y.data());
+    }
+  return FitData::from_samples(h, b);
+}
+
+// The l2 cost of model on data, summed here sample by sample.
+double sum_of_squares(const model::Model& m, const FitData& data) {
+  double sum = 0;
+  std::vector<double> f(static_cast<std::size_t>(m.channels()));
+  for (std::size_t s = 0; s < data.count(); ++s) {
+    m.evaluate(model::Geometry::from_cartesian(data.direction(s)), f.data());
+    for (int c = 0; c < m.channels(); ++c) {
+      const double r = f[static_cast<std::size_t>(c)] - data.value(s)[c];
+      sum += r * r;
+    }
+  }
+  return sum;
+}
+
+// The sum of the data's squared values: the cost of a model that is 0.
+double squared_values(const FitData& data) {
+  double sum = 0;
+  for (std::size_t s = 0; s < data.count(); ++s)
+    for (int c = 0; c < data.channels(); ++c) sum += data.value(s)[c] * data.value(s)[c];
+  return sum;
+}
+
+model::Model lambert_beckmann(std::vector<double> kd, std::vector<double> ks,
+                              std::vector<double> alpha) {
+  auto m = model::Model::parse("lambert + beckmann", static_cast<int>(kd.size()));
+  m.parameter("kd").values = kd;
+  m.parameter("ks").values = ks;
+  m.parameter("alpha").values = alpha;
+  m.relayout();
+  return m;
+}
+
+// A fit's costs are the data's: next to a needle-thin GGX lobe (alpha
+// 2.5e-4) the scales' Jacobian columns reach 1e10 while the cost is 1e3.
+// The ceres and eigen fitters see the data through one small residual whose
+// Gram matrix is the data's; that residual once lost the cost in the
+// rounding of the Jacobian's (1897 reported as 1019 at this very start, and
+// fits "converged" to costs 40% below their true ones).
+TEST(FitGlobal, ReportedCostsAreTheDatasCostsNextToANeedleLobe) {
+  const FitData data = merl_slice("blue-metallic-paint");
+  ASSERT_EQ(data.count(), 8100u);
+  for (const char* fitter : {"ceres", "eigen"}) {
+    auto m = model::Model::parse("lambert + ggx", 3);
+    m.parameter("kd").values = {0.45, 0.45, 0.81};
+    m.parameter("ks").values = {2e-10, 4.8e-10, 4.6e-10};
+    m.parameter("alpha").values = {2.5e-4};
+    m.parameter("alpha").fixed = true;
+    m.relayout();
+    const double start = sum_of_squares(m, data);
+    FitOptions o;
+    o.fitter = fitter;
+    o.global = false;
+    const auto s = fit(m, data, o);
+    EXPECT_NEAR(s.initial_cost, start, 1e-9 * start) << fitter;
+    EXPECT_NEAR(s.final_cost, sum_of_squares(m, data), 1e-9 * s.final_cost) << fitter;
+  }
+}
+
+// Two Beckmann lobes (ks 0.5, alpha 0.1 and ks 0.3, alpha 0.5) fitted from
+// the components' default start, where both lobes are alike: the gradient
+// keeps them alike for nlopt's and ipopt's quasi-Newton steps, which end in
+// the symmetric local minimum (one lobe's worth of fit, cost above 1). The
+// scan of both roughnesses starts the local fits with the lobes apart, and
+// every fitter finds the truth from the one default start.
+TEST(FitGlobal, ScanFindsTheMinimumTheDefaultStartMisses) {
+  const auto data = test::synthetic(test::two_beckmann_lobes(), 2000, 5);
+  for (const char* fitter : {"nlopt", "ipopt", "ceres", "eigen"}) {
+    FitOptions o;
+    o.fitter = fitter;
+    const bool symmetric = fitter == std::string("nlopt") || fitter == std::string("ipopt");
+    if (symmetric) {
+      auto local = model::Model::parse("beckmann + beckmann", 1);
+      o.global = false;
+      EXPECT_GT(fit(local, data, o).final_cost, 1.0) << fitter;
+      o.global = true;
+    }
+    auto m = model::Model::parse("beckmann + beckmann", 1);
+    const auto s = fit(m, data, o);
+    EXPECT_LT(s.final_cost, 1e-10) << fitter << ": " << s.termination;
+    EXPECT_NE(s.termination.find("global stage: 289 points of beckmann.alpha, beckmann_2.alpha "
+                                 "scanned"),
+              std::string::npos)
+        << s.termination;
+    std::vector<double> x(4);
+    m.get_free(x.data());
+    EXPECT_NEAR(std::min(x[1], x[3]), 0.1, 1e-6) << fitter;
+    EXPECT_NEAR(std::max(x[1], x[3]), 0.5, 1e-6) << fitter;
+  }
+}
+
+// Per-channel roughness (0.002, 0.01, 0.05) is scanned as one value; the
+// local fits part the channels.
+// Per-channel roughness (0.002, 0.01, 0.05) is scanned as one value; the
+// local fits part the channels.
+TEST(FitGlobal, Probe) {
+  for (double ks2 : {0.3, 1.0, 3.0}) {
+    for (double a1 : {0.003, 0.01}) {
+      auto truth = model::Model::parse("lambert + beckmann + beckmann", 1);
+      truth.parameter("kd").values = {0.1};
+      truth.parameter("beckmann.ks").values = {0.05};
+      truth.parameter("beckmann.alpha").values = {a1};
+      truth.parameter("beckmann_2.ks").values = {ks2};
+      truth.parameter("beckmann_2.alpha").values = {0.3};
+      truth.relayout();
+      const auto data = slice_of(truth);
+      double c[3];
+      std::vector<double> al(3);
+      for (int k = 0; k < 3; ++k) {
+        auto m = model::Model::parse("lambert + beckmann", 1);
+        FitOptions o;
+        o.global = k != 0;
+        if (k == 2) o.multistart = 64;
+        c[k] = fit(m, data, o).final_cost;
+        std::vector<double> got(3);
+        m.get_free(got.data());
+        al[k] = got[2];
+      }
+      std::printf("ks2 %g a1 %g: local %g (%g) global %g (%g) multi %g (%g)\n", ks2, a1, c[0],
+                  al[0], c[1], al[1], c[2], al[2]);
+    }
+  }
+}
+
+TEST(FitGlobal, PerChannelRoughnessFromOneScannedValue) {
+  const auto truth = lambert_beckmann({0.05, 0.03, 0.01}, {0.6, 0.5, 0.3}, {0.002, 0.01, 0.05});
+  const auto data = slice_of(truth);
+  auto m = model::Model::parse("lambert + beckmann", 3);
+  m.set_shared("beckmann.alpha", false);
+  EXPECT_LT(fit(m, data, FitOptions{}).final_cost, 1e-20 * squared_values(data));
+  std::vector<double> want(9), got(9);
+  truth.get_free(want.data());
+  m.get_free(got.data());
+  for (std::size_t i = 0; i < 9; ++i) EXPECT_NEAR(got[i], want[i], 1e-8 * want[i]) << i;
+}
+
+// More samples than global_samples: the stage works on every k-th sample,
+// and the best start is then fitted to all of them.
+TEST(FitGlobal, LargeDataIsExploredOnASubsampleThenFittedWhole) {
+  const auto truth = lambert_beckmann({0.1, 0.2, 0.3}, {0.5, 0.4, 0.3}, {0.004});
+  const auto data = slice_of(truth);
+  auto m = model::Model::parse("lambert + beckmann", 3);
+  FitOptions o;
+  o.global_samples = 1000;
+  const auto s = fit(m, data, o);
+  EXPECT_NE(s.termination.find("local fits on 900 samples"), std::string::npos) << s.termination;
+  EXPECT_NE(s.termination.find("then refined on every sample"), std::string::npos);
+  EXPECT_EQ(s.samples, 8100u);
+  std::vector<double> want(7), got(7);
+  truth.get_free(want.data());
+  m.get_free(got.data());
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(got[i], want[i], 1e-8 * want[i]) << i;
+}
+
+// Every metric's scales are solved in its own weighting: the cosine and
+// relative metrics recover noise-free parameters too, and the log metric
+// (solved through its linearization) as well.
+TEST(FitGlobal, EveryMetricRecoversASharpLobe) {
+  const auto truth = lambert_beckmann({0.1}, {0.5}, {0.004});
+  const auto data = slice_of(truth);
+  for (Metric metric : {Metric::kL2, Metric::kRelative, Metric::kLog, Metric::kCosine}) {
+    auto m = model::Model::parse("lambert + beckmann", 1);
+    FitOptions o;
+    o.metric = metric;
+    fit(m, data, o);
+    std::vector<double> got(3);
+    m.get_free(got.data());
+    EXPECT_NEAR(got[0], 0.1, 1e-7) << name(metric);
+    EXPECT_NEAR(got[1], 0.5, 1e-7) << name(metric);
+    EXPECT_NEAR(got[2], 0.004, 1e-9) << name(metric);
+  }
+}
+
+}  // namespace
+}  // namespace alta::fit
