@@ -38,7 +38,7 @@ for k in 0 1; do
   read -r kd ks alpha <<<"${sets[$k]}"
   eval "t=(\"\${times$k[@]}\")"
   # Pipeline peak: time(1) reports the largest process.
-  echo "fit of kd $kd, ks $ks, alpha $alpha: median $(median "${t[@]}") s over $runs runs (target <= 1.8 s)"
+  echo "fit of kd $kd, ks $ks, alpha $alpha: median $(median "${t[@]}") s over $runs runs (target <= 0.8 s)"
   grep 'fitter' "$work/log$k"
   python3 - "$work/log$k" "$kd" "$ks" "$alpha" <<'PY' || status=1
 import re, sys

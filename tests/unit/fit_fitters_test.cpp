@@ -62,10 +62,13 @@ model::FitSummary expect_recovers(const FitOptions& options, double relative,
   return s;
 }
 
+// The local fitters themselves, from the model's start: the global stage
+// before them has tests of its own (fit_global_test).
 FitOptions with_fitter(const std::string& fitter, const std::string& algorithm = "") {
   FitOptions o;
   o.fitter = fitter;
   o.algorithm = algorithm;
+  o.global = false;
   return o;
 }
 
@@ -209,8 +212,7 @@ TEST(FitFitters, MultistartFindsABetterMinimum) {
   for (const char* fitter : {"ceres", "nlopt", "eigen", "ipopt"}) {
     const bool symmetric = fitter == std::string("nlopt") || fitter == std::string("ipopt");
     auto single = model::Model::parse("beckmann + beckmann", 1);
-    auto o = with_fitter(fitter);
-    o.global = false;  // the global stage finds the truth from one start (fit_global_test)
+    auto o = with_fitter(fitter);  // the global stage finds the truth from one start
     const auto one = fit(single, data, o);
     if (symmetric) {
       EXPECT_GT(one.final_cost, 1.0) << fitter << ": " << one.termination;

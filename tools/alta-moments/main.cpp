@@ -16,26 +16,9 @@ struct Options {
   bool alta = false, json = false;
 };
 
-// --dims by index or by coordinate name.
-std::vector<int> dims_of(const std::vector<std::string>& names, alta::param::Parametrization p) {
-  std::vector<int> dims;
-  for (const auto& n : names) {
-    if (!n.empty() && n.find_first_not_of("0123456789") == std::string::npos) {
-      dims.push_back(std::stoi(n.substr(0, 9)));
-      continue;
-    }
-    const auto k = alta::param::find_coordinate(p, n);
-    if (!k)
-      throw alta::UsageError(std::string(alta::param::name(p)) + " has no coordinate " +
-                             alta::in_quotes(n) + " (--dims)");
-    dims.push_back(*k);
-  }
-  return dims;
-}
-
 alta::stats::MomentOptions moment_options(const Options& o, alta::param::Parametrization p) {
   alta::stats::MomentOptions m;
-  m.dims = dims_of(o.dims, p);
+  m.dims = alta::stats::parse_dims(o.dims, p);
   m.max_order = o.order;
   m.resolution = o.resolution;
   m.interpolation.neighbours = o.neighbours;

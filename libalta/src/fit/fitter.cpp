@@ -105,6 +105,20 @@ model::FitSummary global_stage(model::Model& model, const Problem& problem,
       trial.get_free(best_x.data());
     }
   }
+  // Then one channel at a time, for per-channel parameters.
+  bool rescanned = false;
+  std::size_t fits = scan.starts.size();
+  if (const auto again = rescan_channels(problem, scales, best_x, options.threads)) {
+    trial.set_free(again->data());
+    const model::FitSummary s = local_fit(trial, problem.data(), true);
+    iterations += s.iterations;
+    ++fits;
+    if (s.final_cost < best.final_cost) {
+      best = s;
+      rescanned = true;
+      trial.get_free(best_x.data());
+    }
+  }
   model.set_free(best_x.data());
   if (large) {
     const double initial_cost = best.initial_cost;
@@ -117,10 +131,11 @@ model::FitSummary global_stage(model::Model& model, const Problem& problem,
   std::string how = "global stage: ";
   if (!scan.parameters.empty())
     how += std::to_string(scan.points) + " points of " + scan.parameters + " scanned, ";
-  how += std::to_string(scan.starts.size()) + " local fits on " +
-         std::to_string(problem.samples()) + " samples, the best from " +
+  how += std::to_string(fits) + " local fits on " + std::to_string(problem.samples()) +
+         " samples, the best from " +
          (from == scanned ? std::string("the model's own start")
                           : "the scan's " + ordinal(from) + " minimum");
+  if (rescanned) how += ", then bettered from a rescan of one channel";
   if (large) how += ", then refined on every sample";
   best.termination += "; " + how;
   return best;

@@ -256,4 +256,33 @@ Scan scan_starts(const Problem& problem, const ScaleProjection& scales, int coun
   return scan;
 }
 
+std::optional<std::vector<double>> rescan_channels(const Problem& problem,
+                                                   const ScaleProjection& scales,
+                                                   const std::vector<double>& x, int threads) {
+  std::vector<std::vector<double>> points;
+  for (const Axis& axis : scan_axes(problem.model(), scales)) {
+    if (axis.slots.size() < 2) continue;
+    for (int i : axis.slots)
+      for (int j = 0; j < kMaxPerAxis; ++j) {
+        points.push_back(x);
+        points.back()[static_cast<std::size_t>(i)] = cell_centre(axis.range, j, kMaxPerAxis);
+      }
+  }
+  if (points.empty()) return std::nullopt;
+  points.push_back(x);  // x itself, projected as the others are
+  std::vector<double> cost(points.size(), std::numeric_limits<double>::infinity());
+  parallel_for(points.size(), threads, [&](std::size_t q) {
+    double c;
+    if (scales.size() > 0 && !scales.project(points[q].data(), 1)) return;
+    if (problem.cost(points[q].data(), 1, &c) && std::isfinite(c)) cost[q] = c;
+  });
+  const std::size_t best =
+      static_cast<std::size_t>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+  double here = 0;
+  if (!problem.cost(x.data(), threads, &here)) here = std::numeric_limits<double>::infinity();
+  here = std::min(here, cost.back());
+  if (!(cost[best] < here * (1 - 1e-9))) return std::nullopt;
+  return points[best];
+}
+
 }  // namespace alta::fit

@@ -17,6 +17,7 @@
 // could end in.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,5 +73,16 @@ struct Scan {
 // parameter is scanned.
 Scan scan_starts(const Problem& problem, const ScaleProjection& scales, int count, int threads,
                  unsigned seed);
+
+// A second look at a per-channel parameter, one channel at a time: the scan
+// sets every channel's value alike, and a local fit cannot move a channel
+// whose lobe it switched off (its scale at 0 makes the roughness
+// irrelevant). For each scanned per-channel parameter and each channel,
+// that channel's value over the search range (48 values) with the others
+// at x's, scales projected. Returns the best point when it beats x's
+// projected cost by more than 1e-9 relative, else nothing.
+std::optional<std::vector<double>> rescan_channels(const Problem& problem,
+                                                   const ScaleProjection& scales,
+                                                   const std::vector<double>& x, int threads);
 
 }  // namespace alta::fit

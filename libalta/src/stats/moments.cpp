@@ -628,4 +628,20 @@ std::string moments_json(const Moments& m) {
   return s + "]}\n";
 }
 
+std::vector<int> parse_dims(const std::vector<std::string>& names, param::Parametrization p) {
+  std::vector<int> dims;
+  for (const auto& n : names) {
+    if (!n.empty() && n.find_first_not_of("0123456789") == std::string::npos) {
+      dims.push_back(std::stoi(n.substr(0, 9)));
+      continue;
+    }
+    const auto k = param::find_coordinate(p, n);
+    if (!k)
+      throw UsageError(std::string(param::name(p)) + " has no coordinate " + in_quotes(n) + " (" +
+                       field("dims") + ")");
+    dims.push_back(*k);
+  }
+  return dims;
+}
+
 }  // namespace alta::stats

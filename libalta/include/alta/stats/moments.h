@@ -73,6 +73,11 @@ struct MomentOptions {
   void validate(int dim_in) const;
 };
 
+// MomentOptions::dims from names: each an index ("0") or a coordinate
+// name of p ("theta_h", any case). Throws UsageError naming field dims and
+// the parametrization for a name p does not have.
+std::vector<int> parse_dims(const std::vector<std::string>& names, param::Parametrization p);
+
 struct Moments {
   std::vector<int> dims;                   // the coordinates, as chosen
   std::vector<std::string> dim_names;      // their names (theta_h, x0, ...)

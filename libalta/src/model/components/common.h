@@ -24,9 +24,10 @@ inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kInvPi = 1.0 / std::numbers::pi;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 // Global searches (ScanRange): roughnesses, whose lobes range from a
-// mirror to a diffuse-like spread over four decades, and Phong-like
-// exponents, over five.
-inline constexpr ScanRange kRoughnessScan{1e-4, 1.0, true};
+// mirror (1e-4) to beyond a diffuse-like spread (the bound, 10: the best
+// cosine-weighted fit of a fabric's blue channel has a roughness of 3.9),
+// and Phong-like exponents, over five decades.
+inline constexpr ScanRange kRoughnessScan{1e-4, 10.0, true};
 inline constexpr ScanRange kExponentScan{1.0, 1e5, true};
 
 // 1 / x, computed the same way for doubles and Jets.
