@@ -12,9 +12,9 @@
 // linearly: for any values of the other parameters, the scales that fit best
 // solve a small non-negative least-squares problem, so a search needs to
 // explore only the nonlinear parameters (roughness, exponents, Fresnel
-// terms). And those are few: a grid over their search ranges (ScanRange,
-// roughness on a log scale over four decades) visits every basin a local fit
-// could end in.
+// terms). And those are few, so that a grid over their search ranges
+// (ScanRange, roughness on a log scale over five decades) is cheap, and fine
+// enough that its local minima lead the local fits into the data's basins.
 #pragma once
 
 #include <optional>
