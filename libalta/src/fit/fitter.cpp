@@ -53,9 +53,7 @@ void random_start(const model::Model& model, const std::vector<double>& x0,
                   std::mt19937& rng, double* x) {
   for (std::size_t i = 0; i < x0.size(); ++i) {
     if (const model::ScanRange r = search_range(model, static_cast<int>(i)); !r.empty()) {
-      const double t = std::uniform_real_distribution<double>(0, 1)(rng);
-      x[i] = r.log ? std::exp(std::log(r.lower) + t * (std::log(r.upper) - std::log(r.lower)))
-                   : r.lower + t * (r.upper - r.lower);
+      x[i] = scan_value(r, std::uniform_real_distribution<double>(0, 1)(rng));
       continue;
     }
     double lo = lower[i], hi = upper[i];

@@ -18,16 +18,10 @@ constexpr int kMaxPerAxis = 48;
 constexpr int kMaxGridAxes = 5;
 
 // Value j of n cell centres over range.
-double cell_centre(const model::ScanRange& r, int j, int n) {
-  const double t = (j + 0.5) / n;
-  if (r.log) return std::exp(std::log(r.lower) + t * (std::log(r.upper) - std::log(r.lower)));
-  return r.lower + t * (r.upper - r.lower);
-}
+double cell_centre(const model::ScanRange& r, int j, int n) { return scan_value(r, (j + 0.5) / n); }
 
 double random_in(const model::ScanRange& r, std::mt19937& rng) {
-  const double t = std::uniform_real_distribution<double>(0, 1)(rng);
-  if (r.log) return std::exp(std::log(r.lower) + t * (std::log(r.upper) - std::log(r.lower)));
-  return r.lower + t * (r.upper - r.lower);
+  return scan_value(r, std::uniform_real_distribution<double>(0, 1)(rng));
 }
 
 // The nonlinear parameters a scan sets, each with the free indices of its
@@ -60,6 +54,11 @@ std::vector<Axis> scan_axes(const model::Model& model, const ScaleProjection& sc
 }
 
 }  // namespace
+
+double scan_value(const model::ScanRange& r, double t) {
+  if (r.log) return std::exp(std::log(r.lower) + t * (std::log(r.upper) - std::log(r.lower)));
+  return r.lower + t * (r.upper - r.lower);
+}
 
 model::ScanRange search_range(const model::Model& model, int i) {
   const auto& s = model.free_slot(i);

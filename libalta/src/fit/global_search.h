@@ -56,6 +56,11 @@ class ScaleProjection {
 // unbounded parameter without a range).
 model::ScanRange search_range(const model::Model& model, int free_index);
 
+// The value at fraction t in [0, 1] of range r: on a log scale when r.log,
+// evenly otherwise. The scan's grid and --multistart's random starts both
+// place values through it.
+double scan_value(const model::ScanRange& r, double t);
+
 struct Scan {
   // Free-parameter vectors, scales projected, lowest cost first.
   std::vector<std::vector<double>> starts;
