@@ -9,6 +9,8 @@
 //              column, theta_i=1,theta_o=2,lambda=3,value=4, degrees.
 //   byte / 4 % 4: the delimiter: guessed, comma, tab, blanks.
 //   byte / 16 % 2: with --select 3=1 (lambda=1 for layout 3).
+//   byte / 32 % 2: with the next column(s) the values' sigmas (sigma=4,
+//              sigma=s, sigma=7-9, sigma=5).
 //
 // The reader promises finished datasets only, one (or, with a lambda
 // column, one per wavelength its summary lists, in that order, each
@@ -17,6 +19,7 @@
 // SPHERICAL_TL_PL_TV_PV, its azimuths within [0, 2 pi] after a flip. What
 // it reads is written as an alta stream and as ALTA text and must read
 // back the same: comment lines become metadata, which carries any bytes.
+// With sigmas, every sample has bounds around its value, and none without.
 //
 // Seeds (corpus/table/): small tables of each layout.
 #include "alta/io/table.h"
@@ -42,6 +45,8 @@ alta::io::TableReadOptions options_of(std::uint8_t byte) {
       "theta_i=1,theta_o=2,value=3", "theta_i=ti,phi_i=pi,theta_o=to,phi_o=po,value=f",
       "theta_h=1,theta_d=2,phi_d=3,value=4-6", "theta_i=1,theta_o=2,lambda=3,value=4"};
   alta::io::parse_table_columns(kColumns[layout], o);
+  static const char* const kSigmas[] = {"sigma=4", "sigma=s", "sigma=7-9", "sigma=5"};
+  if (byte / 32 % 2) alta::io::parse_table_columns(kSigmas[layout], o);
   o.angle_unit =
       layout == 0 || layout == 3 ? alta::io::AngleUnit::kDegrees : alta::io::AngleUnit::kRadians;
   if (layout == 2) o.kind = alta::param::OutputKind::kRgb;
@@ -80,6 +85,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::size_t samples = 0;
   for (const auto& one : d) {
     samples += one.samples.size();
+    if (one.header.has_bounds() != !options.sigmas.empty() ||
+        one.samples.has_bounds() != !options.sigmas.empty())
+      fail("a table's samples have bounds without sigma columns, or none with them");
+    const auto& y = one.samples.values();
+    for (std::size_t i = 0; i < one.samples.lower().size(); ++i)
+      if (!(one.samples.lower()[i] <= y[i] && y[i] <= one.samples.upper()[i]))
+        fail("a value outside its value +- sigma");
     if (one.header.parametrization != options.parametrization)
       fail("a table read in another parametrization than it was told");
     if (options.parametrization != alta::param::Parametrization::kSphericalTlPlTvPv) continue;

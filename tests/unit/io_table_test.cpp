@@ -174,6 +174,38 @@ TEST(Table, ReadsAnyParametrizationsCoordinatesAndSeveralChannels) {
   EXPECT_EQ(sp[0].header.wavelengths, (std::vector<double>{400, 410}));
 }
 
+// Standard deviation columns make each sample's interval value +- sigma,
+// per channel and per wavelength's dataset; a negative sigma, or a count
+// of sigma columns other than the values', is refused.
+TEST(Table, ReadsStandardDeviationsAsSymmetricIntervals) {
+  TableReadOptions rgb;
+  rgb.parametrization = param::Parametrization::kRusinThTdPd;
+  parse_table_columns("theta_h=1,theta_d=2,phi_d=3,value=4-6,sigma=7-9", rgb);
+  rgb.angle_unit = AngleUnit::kRadians;
+  rgb.kind = param::OutputKind::kRgb;
+  TableReadSummary s;
+  const auto d = read("0.1 0.2 1.5 1 2 3 0.1 0.25 0\n", rgb, &s);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].header.confidence, stream::Confidence::kSymmetric);
+  EXPECT_EQ(d[0].samples.lower(), (alta::stream::SampleArray{0.9, 1.75, 3}));
+  EXPECT_EQ(d[0].samples.upper(), (alta::stream::SampleArray{1.1, 2.25, 3}));
+  EXPECT_EQ(s.mapping.back(), "sigma=9");
+  TableReadOptions o = spherical("theta_i=ti,theta_o=to,value=r,sigma=dr,lambda=nm");
+  const auto w = read("ti,to,nm,r,dr\n0,10,633,0.5,0.01\n0,20,532,0.25,0.02\n", o);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[1].header.confidence, stream::Confidence::kSymmetric);
+  EXPECT_EQ(w[1].samples.lower(), (alta::stream::SampleArray{0.23}));
+  EXPECT_EQ(w[1].samples.upper(), (alta::stream::SampleArray{0.27}));
+  EXPECT_CONTAINS(error_of("0,10,1,-0.5\n", spherical("theta_i=1,theta_o=2,value=3,sigma=4")),
+                  "line 1: field 4 (sigma) '-0.5' is negative, and a standard deviation is not");
+  EXPECT_CONTAINS(error_of("0,10,1,0,1e308\n", spherical("theta_i=1,theta_o=2,value=5,sigma=5")),
+                  "the value +- its sigma (field 5) is beyond the range of double precision");
+  TableReadOptions two = rgb;
+  two.sigmas.pop_back();
+  EXPECT_CONTAINS(error_of("0.1 0.2 1.5 1 2 3 0.1 0.25 0\n", two),
+                  "2 sigma columns for 3 value columns: give one per value, in the same order");
+}
+
 TEST(Table, RefusesOptionsTheTableDoesNotFit) {
   const std::string t = "ti,to,f\n0,10,1\n";
   EXPECT_CONTAINS(error_of(t, spherical("theta_i=ti,theta_o=x,value=f")),

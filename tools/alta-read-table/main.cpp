@@ -17,11 +17,13 @@ struct Options {
 };
 
 void add_options(CLI::App& app, Options& o) {
-  app.add_option("--columns", o.columns,
-                 "Which column holds what: NAME=COLUMN,... with coordinate names (theta_i, "
-                 "phi_i, theta_o, phi_o, or --param's), value (repeat for channels, or "
-                 "value=5-35) and lambda; COLUMN a 1-based position or a header name; "
-                 "repeat to add")
+  app.add_option(
+         "--columns", o.columns,
+         "Which column holds what: NAME=COLUMN,... with coordinate names (theta_i, "
+         "phi_i, theta_o, phi_o, or --param's), value (repeat for channels, or "
+         "value=5-35), sigma (a value's standard deviation, one per value) and lambda; COLUMN "
+         "a 1-based position or a header name; "
+         "repeat to add")
       ->type_name("LIST")
       ->required()
       ->allow_extra_args(false)

@@ -105,7 +105,7 @@ void AltaTextWriter::append(const stream::SampleView& v) {
       for (std::size_t c = 0; c < dout; ++c) {
         const double lo = v.lower[i * dout + c], up = v.upper[i * dout + c];
         if (symmetric) {
-          put((up - lo) / 2);
+          put(up / 2 - lo / 2);  // (up - lo) / 2 overflows for bounds near +-1.8e308
         } else {
           put(lo);
           put(up);

@@ -178,6 +178,7 @@ bool is_header_row(const Fields& f, const TableReadOptions& o) {
   std::vector<const ColumnRef*> refs;
   for (const auto& [_, ref] : o.coordinates) refs.push_back(&ref);
   for (const auto& ref : o.values) refs.push_back(&ref);
+  for (const auto& ref : o.sigmas) refs.push_back(&ref);
   if (o.lambda) refs.push_back(&*o.lambda);
   for (const ColumnRef* ref : refs) {
     if (!is_position(*ref)) return true;
@@ -205,13 +206,14 @@ std::string known_names(Parametrization p) {
   std::string s;
   for (const auto& c : param::coordinates(p)) s += (s.empty() ? "" : ", ") + std::string(c.name);
   if (p == Parametrization::kSphericalTlPlTvPv) s += " (or theta_i, phi_i, theta_o, phi_o)";
-  return s + ", value, lambda";
+  return s + ", value, sigma, lambda";
 }
 
 // Where each mapped column is, once the first row says how many there are.
 struct Resolved {
   std::vector<int> coordinate_column;  // per coordinate, -1 for none
   std::vector<std::size_t> value_columns;
+  std::vector<std::size_t> sigma_columns;  // one per value column, or none
   int lambda_column = -1;
   std::vector<std::pair<std::size_t, std::string>> select;  // column, value
   std::size_t columns = 0;
@@ -272,6 +274,7 @@ Resolved resolve(const TableReadOptions& o, const std::vector<std::string>& name
     r.coordinate_column[static_cast<std::size_t>(k)] =
         static_cast<int>(column(ref, std::string(coords[static_cast<std::size_t>(k)].name)));
   for (const auto& ref : o.values) r.value_columns.push_back(column(ref, "value"));
+  for (const auto& ref : o.sigmas) r.sigma_columns.push_back(column(ref, "sigma"));
   if (o.lambda) r.lambda_column = static_cast<int>(column(*o.lambda, "lambda"));
   for (const auto& s : o.select) {
     if (util::iequals(s.column, "lambda")) {
@@ -314,18 +317,23 @@ std::optional<double> wavelength_of_name(std::string_view name) {
 class Datasets {
  public:
   Datasets(stream::SampleSink& sink, stream::Header header, bool by_wavelength)
-      : sink_(sink), header_(std::move(header)), by_wavelength_(by_wavelength) {}
+      : sink_(sink),
+        header_(std::move(header)),
+        by_wavelength_(by_wavelength),
+        bounds_(header_.has_bounds()) {}
 
-  void push(const double* in, const double* val, double lambda_nm) {
+  // lower and upper: the value's interval, with bounds only.
+  void push(const double* in, const double* val, const double* lower, const double* upper,
+            double lambda_nm) {
     if (!by_wavelength_) {
       if (!begun_) {
         // Begun at the first row, so that a table without one sends nothing.
         sink_.begin(header_);
-        single_.reset(header_.dim_in, header_.dim_out, false);
+        single_.reset(header_.dim_in, header_.dim_out, bounds_);
         single_.reserve(kBlock);
         begun_ = true;
       }
-      single_.push_back(in, val);
+      single_.push_back(in, val, lower, upper);
       if (single_.size() == kBlock) {
         sink_.append(single_.view());
         single_.clear();
@@ -339,9 +347,10 @@ class Datasets {
                       " wavelengths, a dataset each; is the lambda column the wavelength?");
     }
     if (fresh) {
-      blocks_.emplace_back(lambda_nm, stream::SampleBlock(header_.dim_in, header_.dim_out, false));
+      blocks_.emplace_back(lambda_nm,
+                           stream::SampleBlock(header_.dim_in, header_.dim_out, bounds_));
     }
-    blocks_[it->second].second.push_back(in, val);
+    blocks_[it->second].second.push_back(in, val, lower, upper);
   }
 
   // Ends the single dataset, or writes the wavelengths' datasets.
@@ -360,15 +369,14 @@ class Datasets {
       const auto v = block.view();
       for (std::size_t at = 0; at < v.count; at += kBlock) {
         const std::size_t n = std::min(kBlock, v.count - at);
-        sink_.append({n,
-                      v.dim_in,
-                      v.dim_out,
+        const std::size_t out = at * static_cast<std::size_t>(v.dim_out),
+                          outs = n * static_cast<std::size_t>(v.dim_out);
+        sink_.append({n, v.dim_in, v.dim_out,
                       v.inputs.subspan(at * static_cast<std::size_t>(v.dim_in),
                                        n * static_cast<std::size_t>(v.dim_in)),
-                      v.values.subspan(at * static_cast<std::size_t>(v.dim_out),
-                                       n * static_cast<std::size_t>(v.dim_out)),
-                      {},
-                      {}});
+                      v.values.subspan(out, outs),
+                      bounds_ ? v.lower.subspan(out, outs) : std::span<const double>(),
+                      bounds_ ? v.upper.subspan(out, outs) : std::span<const double>()});
       }
       sink_.finish();
       wavelengths.push_back(lambda);
@@ -381,6 +389,7 @@ class Datasets {
   stream::SampleSink& sink_;
   stream::Header header_;
   bool by_wavelength_;
+  bool bounds_;
   bool begun_ = false;
   stream::SampleBlock single_;
   std::map<double, std::size_t> index_;
@@ -415,6 +424,11 @@ void check_options(const TableReadOptions& o) {
                      ", e.g. " + std::string(coords[0].name) + "=1)");
   if (o.values.empty())
     throw UsageError("no value column (" + field("columns") + ", e.g. value=5)");
+  if (!o.sigmas.empty() && o.sigmas.size() != o.values.size())
+    throw UsageError(std::to_string(o.sigmas.size()) + " sigma column" +
+                     (o.sigmas.size() == 1 ? "" : "s") + " for " + std::to_string(o.values.size()) +
+                     " value column" + (o.values.size() == 1 ? "" : "s") +
+                     ": give one per value, in the same order (" + field("columns") + ")");
   if (angles && !o.angle_unit)
     throw UsageError("a table does not say its angles' unit: say degrees or radians (" +
                      field("angle_unit") + ")");
@@ -457,18 +471,19 @@ void parse_table_columns(std::string_view spec, TableReadOptions& o) {
                        " (" + field("columns") + ")");
     const std::string name(util::trim(item.substr(0, eq)));
     const std::string ref(util::trim(item.substr(eq + 1)));
-    if (util::iequals(name, "value")) {
+    if (util::iequals(name, "value") || util::iequals(name, "sigma")) {
+      auto& list = util::iequals(name, "value") ? o.values : o.sigmas;
       const std::size_t dash = ref.find('-');
       if (dash != std::string::npos && is_position(ref.substr(0, dash)) &&
           is_position(ref.substr(dash + 1))) {
         const int from = std::stoi(ref.substr(0, std::min<std::size_t>(dash, 9)));
         const int to = std::stoi(ref.substr(dash + 1, 9));
         if (from < 1 || to < from || to - from >= 65536)
-          throw UsageError("value=" + ref + " is not a run of columns FIRST-LAST (" +
+          throw UsageError(name + "=" + ref + " is not a run of columns FIRST-LAST (" +
                            field("columns") + ")");
-        for (int k = from; k <= to; ++k) o.values.push_back(std::to_string(k));
+        for (int k = from; k <= to; ++k) list.push_back(std::to_string(k));
       } else {
-        o.values.push_back(ref);
+        list.push_back(ref);
       }
       continue;
     }
@@ -518,7 +533,8 @@ TableReadSummary read_table(const std::string& path, stream::SampleSink& sink,
   std::size_t comment_bytes = 0;
   std::optional<Resolved> r;
   std::optional<Datasets> out;
-  std::vector<double> pos(coords.size()), val(o.values.size());
+  std::vector<double> pos(coords.size()), val(o.values.size()), lower(val.size()),
+      upper(val.size());
   std::string_view line;
   char delimiter = o.delimiter;
   bool first = true;
@@ -545,6 +561,7 @@ TableReadSummary read_table(const std::string& path, stream::SampleSink& sink,
     h.output_kind =
         o.kind.value_or(o.lambda ? param::OutputKind::kSpectral : param::OutputKind::kUnspecified);
     h.units = o.units;
+    if (!o.sigmas.empty()) h.confidence = stream::Confidence::kSymmetric;
     if (h.output_kind == param::OutputKind::kSpectral && !o.lambda) {
       for (std::size_t k : r->value_columns) {
         const auto w =
@@ -571,6 +588,7 @@ TableReadSummary read_table(const std::string& path, stream::SampleSink& sink,
       if (r->coordinate_column[k] >= 0)
         describe(coords[k].name, static_cast<std::size_t>(r->coordinate_column[k]));
     for (std::size_t k : r->value_columns) describe("value", k);
+    for (std::size_t k : r->sigma_columns) describe("sigma", k);
     if (r->lambda_column >= 0) describe("lambda", static_cast<std::size_t>(r->lambda_column));
     if (o.angle_unit) mapping += o.angle_unit == AngleUnit::kDegrees ? "; degrees" : "; radians";
     h.metadata.push_back({"COLUMNS", mapping});
@@ -656,6 +674,19 @@ TableReadSummary read_table(const std::string& path, stream::SampleSink& sink,
     }
     for (std::size_t k = 0; k < r->value_columns.size(); ++k)
       val[k] = number(r->value_columns[k], "value");
+    for (std::size_t k = 0; k < r->sigma_columns.size(); ++k) {
+      const std::size_t c = r->sigma_columns[k];
+      const double sigma = number(c, "sigma");
+      if (sigma < 0)
+        throw DataError(line_ref(in) + ": field " + std::to_string(c + 1) + " (sigma) " +
+                        in_quotes(std::string(fields[c])) +
+                        " is negative, and a standard deviation is not");
+      lower[k] = val[k] - sigma;
+      upper[k] = val[k] + sigma;
+      if (!std::isfinite(lower[k]) || !std::isfinite(upper[k]))
+        throw DataError(line_ref(in) + ": the value +- its sigma (field " + std::to_string(c + 1) +
+                        ") is beyond the range of double precision");
+    }
     double lambda = 0;
     if (r->lambda_column >= 0) {
       lambda = number(static_cast<std::size_t>(r->lambda_column), "lambda") * o.lambda_to_nm;
@@ -666,7 +697,7 @@ TableReadSummary read_table(const std::string& path, stream::SampleSink& sink,
                         " is not a positive wavelength");
     }
     try {
-      out->push(pos.data(), val.data(), lambda);
+      out->push(pos.data(), val.data(), lower.data(), upper.data(), lambda);
     } catch (const DataError& e) {
       throw DataError(line_ref(in) + ": " + e.what());
     }

@@ -23,6 +23,9 @@
 // negative theta in SPHERICAL_TL_PL_TV_PV is read as the direction it
 // means, (|theta|, phi + pi), and counted in the summary.
 //
+// With sigma columns (a standard deviation per value), each sample has the
+// interval value +- sigma per channel.
+//
 // With a wavelength column, each wavelength is a dataset of its own (one
 // value column, spectral, the header's one wavelength in nanometres), in
 // the order the wavelengths first appear, unless a selection keeps one.
@@ -65,7 +68,11 @@ struct TableReadOptions {
   // Coordinate index of the parametrization -> column. Every coordinate is
   // needed, but for SPHERICAL_TL_PL_TV_PV's azimuths, 0 without a column.
   std::vector<std::pair<int, ColumnRef>> coordinates;
-  std::vector<ColumnRef> values;    // one per channel, at least one
+  std::vector<ColumnRef> values;  // one per channel, at least one
+  // The values' standard deviations, one per value column or none: each
+  // sample's interval is its value +- sigma (a symmetric confidence
+  // interval, what alta-fit --weights intervals weighs by).
+  std::vector<ColumnRef> sigmas;
   std::optional<ColumnRef> lambda;  // the wavelength column
   double lambda_to_nm = 1;          // the factor from its unit to nanometres
   std::vector<RowSelection> select;
@@ -84,7 +91,8 @@ struct TableReadOptions {
 // parametrization's coordinate names (and, for SPHERICAL_TL_PL_TV_PV,
 // theta_i, phi_i, theta_o, phi_o, theta_r, phi_r, theta_s, phi_s),
 // "value" (repeated for more channels; "value=5-7" for a run of
-// positions) and "lambda". Throws UsageError naming the field "columns".
+// positions), "sigma" (likewise, one per value) and "lambda". Throws
+// UsageError naming the field "columns".
 void parse_table_columns(std::string_view spec, TableReadOptions& options);
 
 struct TableReadSummary {
