@@ -65,7 +65,7 @@ _alta() {
     alta-slice) opts="$common --param --fix --tolerance --list" ;;
     alta-info) opts="$common" ;;
     alta-fit)
-      opts="$common -m --model --fitter --metric --loss --loss-scale --max-theta --max-iterations --threads"
+      opts="$common -m --model --fitter --metric --loss --loss-scale --weights --max-theta --max-iterations --threads"
       opts+=" --fix --shared --per-channel --require-convergence --init --algorithm --multistart"
       opts+=" --np --nq --numerator-degree --denominator-degree --basis --raw-coordinates"
       opts+=" --allow-poles"
@@ -162,6 +162,10 @@ _alta() {
       local metrics="l2 relative log cosine ngan2005 low2012-e1 low2012-e2 bieron2020-l2 bieron2020-log cube-root"
       [[ ${1##*/} == alta-compare ]] && metrics="l2 linf rms relative log cosine ngan2005 low2012-e1 low2012-e2 bieron2020-l2 bieron2020-log cube-root"
       mapfile -t COMPREPLY < <(compgen -W "$metrics" -- "${cur,,}")
+      return 0
+      ;;
+    --weights)
+      mapfile -t COMPREPLY < <(compgen -W "metric intervals" -- "${cur,,}")
       return 0
       ;;
     --loss)

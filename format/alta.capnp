@@ -173,4 +173,8 @@ struct FitSummary {
   # The robust loss the fit minimized ("huber 0.1", "cauchy 0.1": its
   # scale in the metric's residual units); empty: squared residuals.
   loss @16 :Text;
+  # "intervals": each residual was also divided by its sample's confidence
+  # interval's half-width in the metric's error; empty: weighed by the
+  # metric alone.
+  weights @17 :Text;
 }

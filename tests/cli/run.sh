@@ -1375,6 +1375,31 @@ expect_output "alta-fit -v names the robust loss, and the model file keeps it" "
 \"loss\":\"cauchy 0.05\"" \
   'alta-fit -v -m lambert --loss cauchy --loss-scale 0.05 -o "$T/junk/cauchy.model" "$T/in/gold.bin" 2>&1 |
      grep -o "metric l2, loss cauchy 0.05," && alta-dump "$T/junk/cauchy.model" | grep -o "\"loss\":\"cauchy 0.05\""'
+# A lab table of a Lambertian surface (0.1 / pi per steradian) with a
+# standard deviation per value, 5% plus 0.001, the values off by +-1 sigma
+# in turn: the fit is 0.1 / pi, every residual 1 sigma, chi^2 / (n - p)
+# 64 / 63.
+awk 'BEGIN { print "ti,to,f,df"; for (i = 0; i < 8; ++i) for (o = 0; o < 8; ++o) {
+  y = 0.1 / 3.141592653589793; s = 0.05 * y + 0.001; print 10 * i "," 10 * o "," y + ((i + o) % 2 ? s : -s) "," s } }' \
+  > "$T/in/sigma.csv"
+SIGMA_TABLE='alta-read-table --degrees --columns theta_i=ti,theta_o=to,value=f,sigma=df "$T/in/sigma.csv"'
+expect_output "alta-fit --weights intervals: -v names them and says chi^2 / (n - p), the model keeps them" \
+  "metric l2, weights intervals, 64 samples
+chi^2 / (n - p) 1.0158730158
+\"weights\":\"intervals\"" \
+  "$SIGMA_TABLE"' | alta-fit -v -m lambert --weights intervals -o "$T/junk/sigma.model" 2>&1 |
+     grep -o -e "metric l2, weights intervals, 64 samples" -e "chi^2 / (n - p) 1\.0158730158" &&
+   alta-dump "$T/junk/sigma.model" | grep -o "\"weights\":\"intervals\""'
+expect_error "--weights intervals without intervals" 65 alta-fit \
+  "the data has no confidence intervals to weigh its samples by (--weights intervals); alta-info shows whether a stream has them" \
+  'alta-fit -m lambert --weights intervals "$SMALL" > /dev/null'
+expect_error "unknown --weights" 64 alta-fit "unknown weights 'sigma'; known: metric" \
+  'alta-fit -m lambert --weights sigma "$SMALL" > /dev/null'
+expect_error "--weights for a rational fit" 64 alta-fit "--weights applies to the analytic fitters" \
+  "$SIGMA_TABLE"' | alta-fit --fitter rational-ls --np 2 --nq 1 --weights intervals > /dev/null'
+expect_error "a negative sigma in a table" 65 alta-read-table \
+  "line 2: field 4 (sigma) '-1' is negative, and a standard deviation is not" \
+  'printf "ti,to,f,df\n0,10,1,-1\n" | alta-read-table --degrees --columns theta_i=1,theta_o=2,value=3,sigma=4 > /dev/null'
 expect_error "--max-theta out of range" 64 alta-fit "--max-theta must be in (0, 90] degrees, not 100" \
   'alta-fit -m lambert --max-theta 100 "$SMALL" > /dev/null'
 expect_error "a rational option to an analytic fit" 64 alta-fit "--np applies to the rational fitters" \

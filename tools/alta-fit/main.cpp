@@ -52,6 +52,9 @@ void add_options(CLI::App& app, Options& o, alta::FieldNames& names) {
       "--loss-scale less");
   add("--loss-scale", "loss_scale", r.loss_scale, "S",
       "Where huber and cauchy begin to count residuals less, in the metric's units");
+  add("--weights", "weights", r.weights, "NAME",
+      "metric (the default: the metric's own weights) or intervals (each residual also "
+      "divided by its sample's confidence interval's half-width)");
   add("--max-theta", "max_theta", r.max_theta, "DEG",
       "Leave out samples with theta_i or theta_o above DEG degrees (default: the metric's "
       "cut-off, 80 for cosine and ngan2005, none otherwise)");

@@ -69,7 +69,9 @@ model::Model analytic_model(const DatasetSource& input, const FitRequest& r, con
   FitOptions options = analytic_options(r);
   options.progress = hooks.progress;
   FitData data(stats::definition(options.metric).solid_angle ? FitData::Measures::kFind
-                                                             : FitData::Measures::kSkip);
+                                                             : FitData::Measures::kSkip,
+               options.weights == SampleWeights::kIntervals ? FitData::Intervals::kKeep
+                                                            : FitData::Intervals::kDrop);
   read_first(input, data, hooks);
   header = data.header();
   auto model = model::Model::parse(expression, header.dim_out);

@@ -18,7 +18,7 @@ void FitData::begin(const stream::Header& header) {
         "directions; " +
         field("fitter") + " rational-ls fits any coordinates");
   header_ = header;
-  samples_.reset(6, header.dim_out, false);
+  samples_.reset(6, header.dim_out, keep_intervals_ == Intervals::kKeep && header.has_bounds());
   coordinates_.clear();
   measures_.clear();
 }
@@ -26,6 +26,8 @@ void FitData::begin(const stream::Header& header) {
 void FitData::append(const stream::SampleView& v) {
   const std::size_t channels = static_cast<std::size_t>(v.dim_out);
   stream::check_samples(v, samples_.count(), "cannot fit the data", "the samples of a fit");
+  if (has_intervals() && !v.has_bounds())
+    throw DataError("a chunk's samples have no intervals though its dataset's header says so");
   if (find_measures_ == Measures::kFind)
     coordinates_.insert(coordinates_.end(), v.inputs.begin(), v.inputs.end());
   std::size_t done = 0;
@@ -35,6 +37,12 @@ void FitData::append(const stream::SampleView& v) {
     const double* y = v.values.data() + done * channels;
     param::to_cartesian(header_.parametrization, v.inputs.data() + done * v.dim_in, n, to.inputs);
     std::copy(y, y + n * channels, to.values);
+    if (has_intervals()) {
+      const double* lo = v.lower.data() + done * channels;
+      const double* up = v.upper.data() + done * channels;
+      std::copy(lo, lo + n * channels, to.lower);
+      std::copy(up, up + n * channels, to.upper);
+    }
     done += n;
   }
 }
@@ -58,27 +66,31 @@ void FitData::finish() {
 bool FitData::read(stream::StreamReader& reader) { return stream::copy_dataset(reader, *this); }
 
 FitData FitData::from_samples(const stream::Header& header, const stream::SampleBlock& samples,
-                              Measures measures) {
-  FitData d(measures);
+                              Measures measures, Intervals intervals) {
+  FitData d(measures, intervals);
   stream::copy_dataset(header, samples, d);
   return d;
 }
 
 FitData FitData::subsample(std::size_t at_most) const {
-  FitData d;
+  FitData d(find_measures_, keep_intervals_);
   d.header_ = header_;
   d.measure_rule_ = measure_rule_;
   const std::size_t n = count(),
                     stride =
                         at_most == 0 ? n : std::max<std::size_t>(1, (n + at_most - 1) / at_most);
   const std::size_t channels = static_cast<std::size_t>(header_.dim_out);
-  d.samples_.reset(6, header_.dim_out, false);
+  d.samples_.reset(6, header_.dim_out, has_intervals());
   std::size_t s = 0;
   while (s < n) {
     const SampleBlocks::Slice to = d.samples_.extend((n - s + stride - 1) / stride);
     for (std::size_t k = 0; k < to.count; ++k, s += stride) {
       std::copy(direction(s), direction(s) + 6, to.inputs + 6 * k);
       std::copy(value(s), value(s) + channels, to.values + channels * k);
+      if (has_intervals()) {
+        std::copy(lower(s), lower(s) + channels, to.lower + channels * k);
+        std::copy(upper(s), upper(s) + channels, to.upper + channels * k);
+      }
       if (has_measures()) d.measures_.push_back(measures_[s]);
     }
   }

@@ -160,6 +160,18 @@ Loss::Kind parse_loss(const std::string& name) {
   throw UsageError("unknown loss " + in_quotes(name) + "; known: squared, huber, cauchy");
 }
 
+std::string describe(SampleWeights weights) {
+  return weights == SampleWeights::kIntervals ? "intervals" : "metric";
+}
+
+SampleWeights parse_weights(const std::string& name) {
+  if (util::iequals(name, "metric")) return SampleWeights::kMetric;
+  if (util::iequals(name, "intervals")) return SampleWeights::kIntervals;
+  throw UsageError("unknown weights " + in_quotes(name) +
+                   "; known: metric (the metric's own), intervals (and 1 / each sample's "
+                   "confidence interval's half-width)");
+}
+
 std::vector<std::string> fitter_names() {
   std::vector<std::string> names;
   for (const auto& f : fitters()) names.emplace_back(f.name);
@@ -209,6 +221,9 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
     throw DataError("the model has " + std::to_string(model.channels()) +
                     " channels but the data has " + std::to_string(data.channels()));
   check_fittable(model);
+  if (options.weights == SampleWeights::kIntervals && !data.has_intervals())
+    throw DataError("the data has no confidence intervals to weigh its samples by (" +
+                    field("weights") + " intervals); alta-info shows whether a stream has them");
   const FitterEntry& fitter = *find_fitter(options.fitter);
   // The fitters report iterations and costs; which start, whether the
   // global stage is exploring, and the time over all starts, are added
@@ -318,6 +333,7 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
                             " metric integrates over dwi dwo, but each sample counted the same: " +
                             data.measure_rule());
   if (options.loss.robust()) best.loss = describe(options.loss);
+  if (options.weights != SampleWeights::kMetric) best.weights = describe(options.weights);
   estimate_uncertainty(model, data, options, best);
   model.fit_summary() = best;
   return best;

@@ -128,7 +128,7 @@ bool ScaleProjection::project(double* x, int threads) const {
       for (std::size_t t = 0; t < terms; ++t)
         model.evaluate<double>(unit[t].data(), geometry, ft.data() + t * f0.size());
       for (int c = 0; c < channels; ++c) {
-        const double w = problem.root_weight(i) *
+        const double w = problem.root_weight(i, c) *
                          stats::linear_weight(problem.definition(), y[c], geometry.cos_i);
         if (w == 0) continue;
         a.setZero();

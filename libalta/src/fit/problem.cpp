@@ -5,8 +5,33 @@
 
 #include "alta/error.h"
 #include "alta/fit/loss.h"
+#include "alta/io/number_format.h"
 
 namespace alta::fit {
+
+namespace {
+
+// 1 / sigma of channel c of sample s, sigma its interval's half-width in the
+// metric's error; 0 where the metric maps the interval to a point (the
+// error is then 0 whatever the model).
+double inverse_sigma(const stats::MetricDefinition& metric, const FitData& data, std::size_t s,
+                     std::size_t c, double cos_i) {
+  const double lower = data.lower(s)[c], upper = data.upper(s)[c];
+  const auto where = [&] {
+    return "sample " + std::to_string(s + 1) + ", channel " + std::to_string(c + 1) +
+           ": its interval [" + io::format_double(lower) + ", " + io::format_double(upper) + "]";
+  };
+  if (!(upper > lower))
+    throw DataError(where() + " has no width, and " + field("weights") +
+                    " intervals divides each residual by its interval's half-width");
+  const double sigma = stats::error_half_width(metric, lower, upper, data.value(s)[c], cos_i);
+  if (!std::isfinite(sigma))
+    throw DataError(where() + " reaches where the " + metric.name +
+                    " metric's error is not defined");
+  return sigma > 0 ? 1 / sigma : 0;
+}
+
+}  // namespace
 
 Problem::Problem(const model::Model& model, const FitData& data, const FitOptions& options)
     : model_(&model),
@@ -14,23 +39,33 @@ Problem::Problem(const model::Model& model, const FitData& data, const FitOption
       metric_(options.metric),
       definition_(&stats::definition(options.metric)),
       loss_(options.loss),
-      p_(model.free_count()) {
+      p_(model.free_count()),
+      channels_(static_cast<std::size_t>(std::max(data.channels(), 0))) {
   const double min_cos = stats::min_cos(options.effective_max_theta());
   samples_.reserve(data.count());
   for (std::size_t s = 0; s < data.count(); ++s) {
     const double* d = data.direction(s);
     if (d[2] > min_cos && d[5] > min_cos) samples_.push_back(s);
   }
-  if (definition_->cos_o || (definition_->solid_angle && data.has_measures())) {
-    root_weight_.resize(samples_.size());
-    for (std::size_t i = 0; i < samples_.size(); ++i)
-      root_weight_[i] = std::sqrt(stats::sample_weight(*definition_, data.direction(samples_[i])[2],
-                                                       data.measure(samples_[i])));
-  }
   if (samples_.empty())
     throw DataError(data.count() == 0
                         ? std::string("the data holds no sample to fit")
                         : "no sample is within " + field("max_theta") + " of the normal");
+  const bool by_intervals = options.weights == SampleWeights::kIntervals;
+  if (by_intervals && !data.has_intervals())
+    throw DataError("the data has no confidence intervals to weigh its samples by (" +
+                    field("weights") + " intervals)");
+  if (by_intervals || definition_->cos_o || (definition_->solid_angle && data.has_measures())) {
+    root_weight_.resize(samples_.size() * channels_);
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const std::size_t s = samples_[i];
+      const double* d = data.direction(s);
+      const double w = std::sqrt(stats::sample_weight(*definition_, d[2], data.measure(s)));
+      for (std::size_t c = 0; c < channels_; ++c)
+        root_weight_[i * channels_ + c] =
+            by_intervals ? w * inverse_sigma(*definition_, data, s, c, d[5]) : w;
+    }
+  }
   lower_.resize(static_cast<std::size_t>(p_));
   upper_.resize(lower_.size());
   model.free_bounds(lower_.data(), upper_.data());
@@ -57,7 +92,7 @@ bool Problem::sum_of_squares(const double* x, std::size_t begin, std::size_t end
     const double* y = data_->value(s);
     for (int c = 0; c < channels; ++c) {
       const double r = robust_residual(
-          loss_, root_weight(i) * stats::metric_error(*definition_, out[c], y[c], g.cos_i));
+          loss_, root_weight(i, c) * stats::metric_error(*definition_, out[c], y[c], g.cos_i));
       sum += r * r;
     }
   }
@@ -84,7 +119,7 @@ bool Problem::jacobian_columns(const double* x, std::size_t begin, std::size_t e
     for (int c = 0; c < channels; ++c, ++col) {
       const J r = robust_residual(
           loss_,
-          J(root_weight(i) *
+          J(root_weight(i, c) *
             stats::metric_error(*definition_, f[static_cast<std::size_t>(c)], y[c], g.cos_i)));
       // Eigen's packet copy: a loop over k would become a memcpy call per
       // residual, which costs more than the copy.

@@ -1,8 +1,8 @@
 // The least-squares problem every fitter solves: the samples a fit uses
 // (those within the metric's --max-theta), in blocks, and the metric's
 // residuals of those samples at a vector x of the model's free parameters
-// (sqrt(w_s) e(f, y), stats/metric.h), through the robust loss if any
-// (fitter.h's Loss).
+// (sqrt(w_s) e(f, y), stats/metric.h, over sigma when weighted by
+// intervals), through the robust loss if any (loss.h).
 //
 // A block is evaluated either as a plain sum of squares (doubles: a line
 // search, a trial step) or with its Jacobian, from Jets, as the block's
@@ -40,10 +40,14 @@ class Problem {
   const FitData& data() const { return *data_; }
   Metric metric() const { return metric_; }
   const stats::MetricDefinition& definition() const { return *definition_; }
-  // The root of the metric's weight w_s of the fit's i-th sample (the
-  // residuals are sqrt(w_s) e): its measure and cos theta_o as the metric
-  // asks (stats/metric.h); 1 for a metric that weighs samples equally.
-  double root_weight(std::size_t i) const { return root_weight_.empty() ? 1.0 : root_weight_[i]; }
+  // The factor of channel c's error in the fit's i-th sample's residual
+  // (the residuals are sqrt(w_s) e / sigma): sqrt(w_s), the sample's
+  // measure and cos theta_o as the metric asks (stats/metric.h), over
+  // sigma, with FitOptions::weights intervals the interval's half-width
+  // in the metric's error (stats::error_half_width), else 1.
+  double root_weight(std::size_t i, int c) const {
+    return root_weight_.empty() ? 1.0 : root_weight_[i * channels_ + static_cast<std::size_t>(c)];
+  }
   // The index in data() of the fit's i-th sample.
   std::size_t sample(std::size_t i) const { return samples_[i]; }
   int parameters() const { return p_; }
@@ -101,7 +105,8 @@ class Problem {
   Loss loss_;
   int p_;
   std::vector<std::size_t> samples_;  // indices of the samples in the fit
-  std::vector<double> root_weight_;   // per sample in the fit; empty when all are 1
+  std::size_t channels_;
+  std::vector<double> root_weight_;  // per sample in the fit and channel; empty when all are 1
   std::vector<double> lower_, upper_;
   std::vector<std::string> names_;
 };

@@ -20,16 +20,26 @@ std::vector<std::string> report(const model::Model& model) {
       std::isfinite(s.initial_cost)
           ? "cost " + io::format_double(s.initial_cost) + " -> " + io::format_double(s.final_cost)
           : "sum of squares " + io::format_double(s.final_cost);
-  lines.push_back("fitter " + s.fitter + ", metric " + s.metric +
-                  (s.loss.empty() ? "" : ", loss " + s.loss) + ", " + std::to_string(s.samples) +
-                  " samples: " + costs + " in " + std::to_string(s.iterations) + " iterations, " +
-                  io::format_double(std::round(s.seconds * 1000) / 1000) + " s; " + s.termination);
+  lines.push_back(
+      "fitter " + s.fitter + ", metric " + s.metric + (s.loss.empty() ? "" : ", loss " + s.loss) +
+      (s.weights.empty() ? "" : ", weights " + s.weights) + ", " + std::to_string(s.samples) +
+      " samples: " + costs + " in " + std::to_string(s.iterations) + " iterations, " +
+      io::format_double(std::round(s.seconds * 1000) / 1000) + " s; " + s.termination);
   if (std::isfinite(s.l2))
     lines.push_back("L2 " + io::format_double(s.l2) + ", Linf " + io::format_double(s.linf) +
                     (s.intervals_checked
                          ? ", " + std::to_string(s.intervals_violated) + " of " +
                                std::to_string(s.intervals_checked) + " intervals missed"
                          : std::string()));
+  if (s.weights == "intervals") {
+    // Each residual in units of its interval's half-width: the cost is
+    // chi^2 when the intervals are +- one standard deviation of the noise.
+    const double dof = static_cast<double>(s.samples) * model.channels() - model.free_count();
+    if (dof > 0)
+      lines.push_back("chi^2 / (n - p) " + io::format_double(s.final_cost / dof) +
+                      " (near 1 when the intervals are the values' standard deviations and the "
+                      "model fits within them)");
+  }
   std::vector<double> x(static_cast<std::size_t>(model.free_count()));
   model.get_free(x.data());
   const auto names = model.free_names();

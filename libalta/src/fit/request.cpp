@@ -23,6 +23,7 @@ std::vector<std::pair<const char*, bool>> analytic_only(const FitRequest& r) {
           {"metric", r.metric.has_value()},
           {"loss", r.loss.has_value()},
           {"loss_scale", r.loss_scale.has_value()},
+          {"weights", r.weights.has_value()},
           {"max_theta", r.max_theta.has_value()},
           {"fix", !r.fix.empty()},
           {"shared", !r.shared.empty()},
@@ -106,6 +107,7 @@ void FitRequest::validate() const {
     return;
   }
   parse_metric(metric.value_or("l2"));
+  parse_weights(weights.value_or("metric"));
   const Loss::Kind loss_kind = parse_loss(loss.value_or("squared"));
   if (loss_kind != Loss::Kind::kSquared && !loss_scale)
     throw UsageError(field("loss") + " " + *loss + " needs " + field("loss_scale") +
@@ -131,6 +133,7 @@ FitOptions analytic_options(const FitRequest& r) {
   o.metric = parse_metric(r.metric.value_or("l2"));
   o.loss.kind = parse_loss(r.loss.value_or("squared"));
   if (r.loss_scale) o.loss.scale = *r.loss_scale;
+  o.weights = parse_weights(r.weights.value_or("metric"));
   if (r.max_theta) o.max_theta = *r.max_theta * std::numbers::pi / 180;
   if (r.max_iterations) o.max_iterations = *r.max_iterations;
   o.threads = r.threads;

@@ -89,6 +89,7 @@ void to_wire(const Model& m, alta::wire::Model::Builder out) {
   // Left unset for squared residuals: a model file of a plain fit is the
   // same bytes as before the field existed.
   if (!s.loss.empty()) fs.setLoss(wire_io::as_text(s.loss));
+  if (!s.weights.empty()) fs.setWeights(wire_io::as_text(s.weights));
   fs.setTermination(wire_io::as_text(s.termination));
   fs.setConverged(s.converged);
   fs.setIterations(static_cast<std::uint32_t>(std::max(0, s.iterations)));
@@ -296,6 +297,7 @@ Model with_origin(Model m, alta::wire::Model::Reader in, const std::string& wher
   s.fitter = wire_io::text(fs.getFitter());
   s.metric = wire_io::text(fs.getMetric());
   s.loss = wire_io::text(fs.getLoss());
+  s.weights = wire_io::text(fs.getWeights());
   s.termination = wire_io::text(fs.getTermination());
   s.converged = fs.getConverged();
   s.iterations = static_cast<int>(fs.getIterations());

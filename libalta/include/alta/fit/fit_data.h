@@ -25,7 +25,12 @@ class FitData : private stream::SampleSink {
   // sample_measure.h) as the samples arrive, for the metrics that weigh by
   // it: it costs a pass over the coordinates and their copy meanwhile.
   enum class Measures { kSkip, kFind };
-  explicit FitData(Measures measures = Measures::kSkip) : find_measures_(measures) {}
+  // Whether to keep the samples' confidence intervals, for a fit weighted
+  // by them (FitOptions::weights): a dataset without them has none either
+  // way.
+  enum class Intervals { kDrop, kKeep };
+  explicit FitData(Measures measures = Measures::kSkip, Intervals intervals = Intervals::kDrop)
+      : find_measures_(measures), keep_intervals_(intervals) {}
 
   // Reads the next dataset of reader. Returns false at the end of the
   // stream. Throws DataError when its parametrization is not directional
@@ -33,7 +38,8 @@ class FitData : private stream::SampleSink {
   bool read(stream::StreamReader& reader);
   // Converts samples already in memory.
   static FitData from_samples(const stream::Header& header, const stream::SampleBlock& samples,
-                              Measures measures = Measures::kSkip);
+                              Measures measures = Measures::kSkip,
+                              Intervals intervals = Intervals::kDrop);
 
   // Every k-th sample, k the smallest stride that keeps at most
   // `at_most` of them (all of them when there are no more): what a global
@@ -46,6 +52,11 @@ class FitData : private stream::SampleSink {
   // CARTESIAN directions of sample s: V then L.
   const double* direction(std::size_t s) const { return samples_.input(s); }
   const double* value(std::size_t s) const { return samples_.value(s); }
+  // Sample s's interval per channel, when kept (Intervals::kKeep of a
+  // dataset that has them).
+  bool has_intervals() const { return samples_.has_bounds(); }
+  const double* lower(std::size_t s) const { return samples_.lower(s); }
+  const double* upper(std::size_t s) const { return samples_.upper(s); }
   // Sample s's solid-angle measure, normalized to a mean of 1 over the
   // dataset; 1 for every sample when it has none (or none was asked for).
   bool has_measures() const { return !measures_.empty(); }
@@ -59,6 +70,7 @@ class FitData : private stream::SampleSink {
   void finish() override;
 
   Measures find_measures_;
+  Intervals keep_intervals_;
   stream::Header header_;
   SampleBlocks samples_;
   std::vector<double> coordinates_;  // the inputs as they came, while measures are found

@@ -25,6 +25,19 @@ using stats::Metric;
 using stats::name;
 using stats::parse_metric;
 
+// What weighs each residual besides the metric's own weights
+// (FitOptions::weights).
+enum class SampleWeights {
+  kMetric,     // the metric's weights alone
+  kIntervals,  // and 1 / the sample's interval half-width in the metric's
+               // error (stats::error_half_width): its confidence interval
+               // taken for +- one standard deviation
+};
+// "metric", "intervals".
+std::string describe(SampleWeights weights);
+// metric, intervals (any case); throws UsageError.
+SampleWeights parse_weights(const std::string& name);
+
 // Where a fit is, for a progress display: passed to FitOptions::progress.
 struct FitProgress {
   // Which start of --multistart: 0 the global stage's (or, without it, the
@@ -69,6 +82,9 @@ struct FitOptions {
   std::size_t global_samples = 20000;
   Metric metric = Metric::kL2;
   Loss loss;
+  // With kIntervals the data must have confidence intervals (FitData keeps
+  // them when asked: FitData::Intervals::kKeep).
+  SampleWeights weights = SampleWeights::kMetric;
   // Samples with theta_i or theta_o above this (radians) are left out; by
   // default the metric's cut-off (80 degrees for cosine and ngan2005, none
   // for the others).

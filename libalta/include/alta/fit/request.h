@@ -39,6 +39,10 @@ struct FitRequest {
   // which huber and cauchy need (FitOptions::loss).
   std::optional<std::string> loss;
   std::optional<double> loss_scale;
+  // metric (the default: each residual weighed by the metric alone) or
+  // intervals (and divided by its sample's confidence interval's
+  // half-width, which the data must have: FitOptions::weights).
+  std::optional<std::string> weights;
   // Leaves out samples with theta_i or theta_o above this, in degrees, in
   // (0, 90] (default: the metric's cut-off, 80 for cosine and ngan2005,
   // none otherwise).

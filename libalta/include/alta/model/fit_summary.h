@@ -20,6 +20,9 @@ struct FitSummary {
   std::string metric;
   // The robust loss ("huber 0.1", "cauchy 0.1"); empty: squared residuals.
   std::string loss;
+  // "intervals": each residual was also divided by its sample's interval
+  // half-width; empty: weighed by the metric alone.
+  std::string weights;
   std::string termination;
   bool converged = false;
   int iterations = 0;

@@ -111,6 +111,19 @@ T metric_error(const MetricDefinition& m, const T& f, double y, double cos_i) {
   return f - y;
 }
 
+// The half-width of a value's interval [lower, upper] carried into the
+// metric's error, |e(upper, y) - e(lower, y)| / 2: exact, not a
+// linearization, because e is monotone in f. A fit weighted by intervals
+// divides each residual by it, so that under l2 its cost is chi^2 with the
+// intervals' half-widths as the values' standard deviations, and under
+// any metric the residuals are in units of their own uncertainty. 0 where
+// the metric maps the interval to a point (relative at y = 0, cos theta_i
+// = 0); not finite where e is undefined at a bound (log of 1 + f k <= 0).
+inline double error_half_width(const MetricDefinition& m, double lower, double upper, double y,
+                               double cos_i) {
+  return std::abs(metric_error(m, upper, y, cos_i) - metric_error(m, lower, y, cos_i)) / 2;
+}
+
 // The weight w_s of a sample, from cos theta_o and its normalized measure
 // (1 when the metric does not weigh by it).
 inline double sample_weight(const MetricDefinition& m, double cos_o, double measure) {
