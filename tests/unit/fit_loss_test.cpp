@@ -121,14 +121,7 @@ TEST(FitLoss, OutliersPullARobustFitMuchLess) {
 }
 
 TEST(FitLoss, RequestsSayWhatALossNeeds) {
-  const auto refusal = [](const FitRequest& r) -> std::string {
-    try {
-      r.validate();
-    } catch (const UsageError& e) {
-      return e.what();
-    }
-    return "accepted";
-  };
+  using test::refusal;
   FitRequest r;
   r.model = "lambert";
   r.loss = "huber";

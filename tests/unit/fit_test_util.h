@@ -3,13 +3,27 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "alta/error.h"
 #include "alta/fit/fit_data.h"
+#include "alta/fit/request.h"
 #include "alta/model/model.h"
 #include "alta/param/parametrization.h"
 
 namespace alta::test {
+
+// What FitRequest::validate() says of r: its UsageError's message, or
+// "accepted".
+inline std::string refusal(const fit::FitRequest& r) {
+  try {
+    r.validate();
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
 
 // Samples of truth at n random upper-hemisphere direction pairs (both
 // cosines at least 0.05), in CARTESIAN.

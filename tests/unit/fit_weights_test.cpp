@@ -231,14 +231,7 @@ TEST(FitWeights, DataWithoutIntervalsOrWithAPointIntervalIsRefused) {
 }
 
 TEST(FitWeights, RequestsNameTheWeights) {
-  const auto refusal = [](const FitRequest& r) -> std::string {
-    try {
-      r.validate();
-    } catch (const UsageError& e) {
-      return e.what();
-    }
-    return "accepted";
-  };
+  using test::refusal;
   FitRequest r;
   r.model = "lambert";
   r.weights = "intervals";
