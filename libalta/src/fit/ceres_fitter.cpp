@@ -124,7 +124,6 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   ceres::Solver::Options so;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
   so.num_threads = 1;  // one residual block: Problem spreads the samples over threads
   so.function_tolerance = 1e-12;
   so.parameter_tolerance = 1e-12;
@@ -142,13 +141,34 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
   // 1557 is nine iterations away). A solve that ends with parameters at a
   // bound the gradient pushes them against is followed by one with them
   // held there; a held parameter whose gradient then points into the box is
-  // let go. At most kSolves solves, their iterations summed.
+  // let go. At most kSolves such solves.
+  //
+  // And in a long curved valley Ceres' steps crawl: it scales the
+  // parameters by the Jacobian's column norms at a solve's first iteration
+  // only, which stop fitting when they change by orders of magnitude on the
+  // way (lambert + abc: the Fresnel term's slope in ior between ior 1.5 and
+  // 27), and its trust region, grown at most threefold a step, stays small
+  // (lambert + abc under low2012-e2: 9 of the 20 MERL slices unconverged
+  // after 200 iterations, B and C correlated to -0.99). A solve is
+  // therefore at most kRestartIterations long, and one that stops there
+  // unconverged is restarted from where it is, its scaling measured anew
+  // and its trust region kRestartWidening times wider than it was: all 20
+  // then converge, at a cost elsewhere (lambert + cook-torrance on teflon:
+  // 193 iterations instead of 113; 241 restarted from Ceres' initial
+  // radius). With the radius as it was the ABC fits crawled as before, with
+  // it 100 times wider 4 of 20 did. A fit that converges within
+  // kRestartIterations is the same as without restarts. Each of the
+  // kSolves solves has the fit's iterations, over its restarts.
   constexpr int kSolves = 4;
+  constexpr int kRestartIterations = 40;
+  constexpr double kRestartWidening = 1e4;
   std::vector<int> held;
   model::FitSummary s;
   ceres::Solver::Summary summary;
   int jacobians = 0, residuals = 0, iterations = 0;
-  for (int solve = 0; solve < kSolves; ++solve) {
+  int bound_solves = 0, solve_iterations = 0;  // of the solve with these held parameters
+  for (int solve = 0; bound_solves < kSolves; ++solve) {
+    so.max_num_iterations = std::min(kRestartIterations, options.max_iterations - solve_iterations);
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
     problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
@@ -167,8 +187,24 @@ model::FitSummary fit_with_ceres(model::Model& model, const FitData& data,
     summary = this_solve;
     jacobians += this_solve.num_jacobian_evaluations;
     residuals += this_solve.num_residual_evaluations;
-    iterations += std::max(static_cast<int>(this_solve.iterations.size()) - 1, 0);
+    const int made = std::max(static_cast<int>(this_solve.iterations.size()) - 1, 0);
+    iterations += made;
+    solve_iterations += made;
     if (this_solve.termination_type == ceres::FAILURE) break;
+    // Stopped by a restart's limit, not the fit's: go on from here, with
+    // the trust region where it was (a restart from Ceres' initial radius
+    // spends iterations on steps far too long).
+    if (this_solve.termination_type == ceres::NO_CONVERGENCE && made > 0 &&
+        solve_iterations < options.max_iterations) {
+      // Within Ceres' largest radius, which Solve() refuses to start beyond.
+      so.initial_trust_region_radius =
+          std::min(this_solve.iterations.back().trust_region_radius * kRestartWidening,
+                   so.max_trust_region_radius);
+      continue;
+    }
+    so.initial_trust_region_radius = ceres::Solver::Options().initial_trust_region_radius;
+    ++bound_solves;
+    solve_iterations = 0;
     bool at_bound = false;
     for (int i = 0; i < p; ++i) at_bound |= x[i] <= lower[i] || x[i] >= upper[i];
     if (!at_bound) break;
