@@ -131,8 +131,10 @@ model::FitSummary global_stage(model::Model& model, const Problem& problem,
     how += std::to_string(scan.points) + " points of " + scan.parameters + " scanned, ";
   how += std::to_string(fits) + " local fits on " + std::to_string(problem.samples()) +
          " samples, the best from " +
-         (from == scanned ? std::string("the model's own start")
-                          : "the scan's " + ordinal(from) + " minimum");
+         (from == scanned || (scan.parameters.empty() && scales.size() == 0)
+              ? std::string("the model's own start")
+          : scan.parameters.empty() ? std::string("the model's start with its scales solved for")
+                                    : "the scan's " + ordinal(from) + " minimum");
   if (rescanned) how += ", then bettered from a rescan of one channel";
   if (large) how += ", then refined on every sample";
   best.termination += "; " + how;
