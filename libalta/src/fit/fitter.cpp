@@ -223,9 +223,6 @@ model::FitSummary fit(model::Model& model, const FitData& data, const FitOptions
     throw DataError("the model has " + std::to_string(model.channels()) +
                     " channels but the data has " + std::to_string(data.channels()));
   check_fittable(model);
-  if (options.weights == SampleWeights::kIntervals && !data.has_intervals())
-    throw DataError("the data has no confidence intervals to weigh its samples by (" +
-                    field("weights") + " intervals); alta-info shows whether a stream has them");
   const FitterEntry& fitter = *find_fitter(options.fitter);
   // The fitters report iterations and costs; which start, whether the
   // global stage is exploring, and the time over all starts, are added

@@ -54,7 +54,7 @@ Problem::Problem(const model::Model& model, const FitData& data, const FitOption
   const bool by_intervals = options.weights == SampleWeights::kIntervals;
   if (by_intervals && !data.has_intervals())
     throw DataError("the data has no confidence intervals to weigh its samples by (" +
-                    field("weights") + " intervals)");
+                    field("weights") + " intervals); alta-info shows whether a stream has them");
   if (by_intervals || definition_->cos_o || (definition_->solid_angle && data.has_measures())) {
     root_weight_.resize(samples_.size() * channels_);
     for (std::size_t i = 0; i < samples_.size(); ++i) {
